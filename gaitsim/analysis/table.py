@@ -1,0 +1,55 @@
+"""The 3x3 tilt-to-gait table (paper Fig. 5c), built from measured episodes.
+
+Rows: measured late-stance tilt over the 1st diagonal pair (RF+LH); columns: over the 2nd
+(LF+RH). Each cell lists the gaits observed there (steady episodes, with counts) beside the
+gait the paper's rule predicts for that cell.
+"""
+from __future__ import annotations
+
+import pandas as pd
+
+from gaitsim.analysis.gaits import GAIT_TABLE, STATES
+
+
+def rule_share(df: pd.DataFrame) -> tuple[int, int]:
+    """(episodes obeying the rule, episodes with a measured tilt on both pairs), steady ones only."""
+    d = _steady(df)
+    if d.empty:
+        return 0, 0
+    d = d[d.tilt_pair1.isin(STATES) & d.tilt_pair2.isin(STATES)]
+    pred = [GAIT_TABLE[(a, b)] for a, b in zip(d.tilt_pair1, d.tilt_pair2)]
+    return int((d.gait.to_numpy() == pd.Series(pred, dtype=object).to_numpy()).sum()), len(d)
+
+
+def _steady(df: pd.DataFrame) -> pd.DataFrame:
+    need = {"steady", "tilt_pair1", "tilt_pair2", "gait"}
+    if not need <= set(df.columns):
+        return df.iloc[0:0]
+    return df[df.steady.astype(bool)]
+
+
+def tilt_table(df: pd.DataFrame) -> pd.DataFrame:
+    """3x3 DataFrame of 'observed (count); rule: predicted' strings."""
+    d = _steady(df)
+    cells = {}
+    for t1 in STATES:
+        row = {}
+        for t2 in STATES:
+            sub = d[(d.tilt_pair1 == t1) & (d.tilt_pair2 == t2)] if not d.empty else d
+            counts = sub.gait.value_counts() if not sub.empty else {}
+            seen = ", ".join(f"{g} x{n}" for g, n in dict(counts).items()) or "-"
+            row[f"2nd {t2}"] = f"{seen} (rule: {GAIT_TABLE[(t1, t2)]})"
+        cells[f"1st {t1}"] = row
+    return pd.DataFrame(cells).T
+
+
+def tilt_table_markdown(df: pd.DataFrame) -> str:
+    t = tilt_table(df)
+    ok, n = rule_share(df)
+    lines = ["| 1st pair (RF+LH) \\ 2nd pair (LF+RH) | " + " | ".join(t.columns) + " |",
+             "|---|" + "---|" * len(t.columns)]
+    for idx, r in t.iterrows():
+        lines.append(f"| {idx} | " + " | ".join(r.values) + " |")
+    share = f"{ok}/{n} ({100 * ok / n:.0f}%)" if n else "0/0"
+    lines += ["", f"Steady episodes whose gait is the one the rule predicts from the measured tilts: {share}.", ""]
+    return "\n".join(lines)

@@ -1,0 +1,159 @@
+"""The physical body in PyBullet: load the URDF, lock it to the plane, sense, actuate, step.
+
+Knows nothing of the CPG. One ``Body`` owns one DIRECT client (one per process is the
+PyBullet rule of thumb; a sweep runs one per worker process).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from gaitsim._quiet import pybullet as pb
+
+from gaitsim import LEGS
+from gaitsim.config import ConfigError, EpisodeConfig
+from gaitsim.controller import Sensors
+
+BASE_JOINTS = ("base_x", "base_z", "base_pitch")
+REQUIRED_JOINTS = BASE_JOINTS + tuple(f"{leg}_{j}" for leg in LEGS for j in ("hip", "knee"))
+EXPECTED_MASS = 7.0  # kg, the paper's total
+
+
+class Body:
+    """A planar quadruped in its own PyBullet DIRECT world."""
+
+    def __init__(self, cfg: EpisodeConfig):
+        self.cfg = cfg
+        ph = cfg.physics
+        self.client = pb.connect(pb.DIRECT)
+        c = self.client
+        pb.resetSimulation(physicsClientId=c)
+        pb.setGravity(0, 0, -ph.gravity, physicsClientId=c)
+        pb.setPhysicsEngineParameter(fixedTimeStep=ph.timestep, numSolverIterations=ph.solver_iterations,
+                                     numSubSteps=0, deterministicOverlappingPairs=1, physicsClientId=c)
+        plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
+        self.ground = pb.createMultiBody(0, plane, physicsClientId=c)
+        pb.changeDynamics(self.ground, -1, lateralFriction=ph.ground_friction, physicsClientId=c)
+        self.robot = self._load(cfg.urdf_path())
+        self._index_joints()
+        self._set_dynamics()
+
+    # -- setup -----------------------------------------------------------------------------
+    def _load(self, path: Path) -> int:
+        if not path.exists():
+            raise ConfigError(f"model.urdf: file {path} does not exist")
+        try:
+            return pb.loadURDF(str(path), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE,
+                               physicsClientId=self.client)
+        except pb.error as exc:
+            raise ConfigError(f"model.urdf: {path} could not be loaded as a URDF ({exc})") from None
+
+    def _index_joints(self) -> None:
+        c, r = self.client, self.robot
+        names = {pb.getJointInfo(r, j, physicsClientId=c)[1].decode(): j
+                 for j in range(pb.getNumJoints(r, physicsClientId=c))}
+        missing = [n for n in REQUIRED_JOINTS if n not in names]
+        if missing:
+            raise ConfigError(f"model.urdf: joints {missing} missing; the controller needs {list(REQUIRED_JOINTS)}")
+        self.joint = names
+        self.base = [names[n] for n in BASE_JOINTS]
+        self.hips = [names[f"{leg}_hip"] for leg in LEGS]
+        self.knees = [names[f"{leg}_knee"] for leg in LEGS]
+        self.sensed = self.base + self.hips + self.knees
+        # The foot is the child link of the fixed ankle joint; fall back to the knee's child.
+        self.feet = [names.get(f"{leg}_ankle", names[f"{leg}_knee"]) for leg in LEGS]
+        self.foot_leg = {link: i for i, link in enumerate(self.feet)}
+        self.torso = names["base_pitch"]
+        mass = self.total_mass()
+        if abs(mass - EXPECTED_MASS) > 0.01:
+            raise ConfigError(f"model.urdf: total mass {mass:.4f} kg, expected {EXPECTED_MASS} kg (paper)")
+        # Knee slider position 0 is this hip-to-foot-centre length (the URDF's upper+lower).
+        hip_state = pb.getLinkState(r, self.hips[0], computeForwardKinematics=1, physicsClientId=c)
+        foot_state = pb.getLinkState(r, self.feet[0], computeForwardKinematics=1, physicsClientId=c)
+        self.min_leg_length = math.dist(hip_state[4], foot_state[4])
+        self.foot_radius = pb.getCollisionShapeData(r, self.feet[0], physicsClientId=c)[0][3][0]
+
+    def _set_dynamics(self) -> None:
+        c, r, ph = self.client, self.robot, self.cfg.physics
+        n = pb.getNumJoints(r, physicsClientId=c)
+        # Every joint has a default velocity motor: switch them all off (torque control).
+        pb.setJointMotorControlArray(r, list(range(n)), pb.VELOCITY_CONTROL, forces=[0.0] * n,
+                                     physicsClientId=c)
+        for link in range(-1, n):
+            # PyBullet adds 0.04 linear/angular damping to every link by default: none here.
+            pb.changeDynamics(r, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
+                              physicsClientId=c)
+        for foot in self.feet:
+            extra = {}
+            if ph.contact_stiffness is not None:
+                extra = dict(contactStiffness=ph.contact_stiffness, contactDamping=ph.contact_damping)
+            pb.changeDynamics(r, foot, lateralFriction=ph.foot_friction, **extra, physicsClientId=c)
+
+    def total_mass(self) -> float:
+        """Mass of torso, legs and feet (the base chain's dummy links excluded)."""
+        c, r = self.client, self.robot
+        dummies = {self.joint["base_x"], self.joint["base_z"]}
+        return sum(pb.getDynamicsInfo(r, j, physicsClientId=c)[0]
+                   for j in range(pb.getNumJoints(r, physicsClientId=c)) if j not in dummies)
+
+    # -- state -----------------------------------------------------------------------------
+    def reset(self, height: float, pitch: float, vx: float, hip: float, leg_length: float) -> None:
+        c, r = self.client, self.robot
+        pb.resetJointState(r, self.base[0], 0.0, vx, physicsClientId=c)
+        pb.resetJointState(r, self.base[1], height, 0.0, physicsClientId=c)
+        pb.resetJointState(r, self.base[2], pitch, 0.0, physicsClientId=c)
+        for h, k in zip(self.hips, self.knees):
+            pb.resetJointState(r, h, hip, 0.0, physicsClientId=c)
+            pb.resetJointState(r, k, leg_length - self.min_leg_length, 0.0, physicsClientId=c)
+
+    def standing_height(self, leg_length: float, hip: float = 0.0) -> float:
+        """Torso height at which feet of length ``leg_length`` just touch flat ground."""
+        hip_z = pb.getJointInfo(self.robot, self.hips[0], physicsClientId=self.client)[14][2]
+        return leg_length * math.cos(hip) + self.foot_radius - hip_z
+
+    def sense(self) -> Sensors:
+        c, r = self.client, self.robot
+        js = pb.getJointStates(r, self.sensed, physicsClientId=c)
+        load = [0.0, 0.0, 0.0, 0.0]
+        for pt in pb.getContactPoints(bodyA=r, bodyB=self.ground, physicsClientId=c):
+            i = self.foot_leg.get(pt[3])
+            if i is not None:
+                load[i] += pt[9]
+        m = self.min_leg_length
+        return Sensors(
+            x=js[0][0], z=js[1][0], pitch=js[2][0], vx=js[0][1], pitch_rate=js[2][1],
+            hip=(js[3][0], js[4][0], js[5][0], js[6][0]),
+            hip_rate=(js[3][1], js[4][1], js[5][1], js[6][1]),
+            length=(js[7][0] + m, js[8][0] + m, js[9][0] + m, js[10][0] + m),
+            length_rate=(js[7][1], js[8][1], js[9][1], js[10][1]),
+            load=tuple(load), contact=tuple(f > 0.0 for f in load),
+        )
+
+    def actuate(self, hip_torque, knee_force) -> None:
+        pb.setJointMotorControlArray(self.robot, self.hips + self.knees, pb.TORQUE_CONTROL,
+                                     forces=list(hip_torque) + list(knee_force), physicsClientId=self.client)
+
+    def step(self) -> None:
+        pb.stepSimulation(physicsClientId=self.client)
+
+    def physics_settings(self) -> dict:
+        """What PyBullet actually runs with (stored in every HDF5 file)."""
+        eng = pb.getPhysicsEngineParameters(physicsClientId=self.client)
+        ph = self.cfg.physics
+        return {"engine": "pybullet", "fixed_time_step": eng["fixedTimeStep"],
+                "num_solver_iterations": eng["numSolverIterations"], "num_sub_steps": eng["numSubSteps"],
+                "gravity_z": eng["gravityAccelerationZ"], "ground_friction": ph.ground_friction,
+                "foot_friction": ph.foot_friction, "contact_stiffness": ph.contact_stiffness,
+                "contact_damping": ph.contact_damping, "friction_combination": "product (Bullet)",
+                "planar_lock": "URDF base chain world->prismatic x->prismatic z->revolute pitch"}
+
+    def close(self) -> None:
+        if self.client is not None and pb.isConnected(self.client):
+            pb.disconnect(self.client)
+        self.client = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

@@ -1,0 +1,130 @@
+"""The leg controller: CPG + feedback + phase-switched PD, as a pure step function.
+
+    control_step(state, sensors, params, dt) -> (state, command)
+
+No PyBullet and no files here: the controller can be driven by fake sensor values
+(see tests/test_controller.py), and a second physics engine needs no change to it.
+Nothing here knows about gaits: every leg runs the same law with the same numbers.
+"""
+from __future__ import annotations
+
+from typing import NamedTuple
+
+from gaitsim.config import SPEED_PARAMETERS, EpisodeConfig
+from gaitsim.cpg import CPGState, CPGWeights, cpg_step, initial_state
+
+
+class Sensors(NamedTuple):
+    """What the body reports each step. Per-leg tuples are in gaitsim.LEGS order."""
+
+    x: float
+    z: float
+    pitch: float            # rad, positive nose-down
+    vx: float
+    pitch_rate: float
+    hip: tuple              # rad, positive = leg forward, relative to the torso
+    hip_rate: tuple
+    length: tuple           # m, hip to foot centre
+    length_rate: tuple
+    load: tuple             # N, sum of foot-ground normal forces
+    contact: tuple          # bool, foot touches the ground
+
+
+class Command(NamedTuple):
+    hip_torque: tuple       # N m
+    knee_force: tuple       # N, positive extends the leg
+    swing: tuple            # bool, from the CPG (flexor output > 0)
+
+
+class ControllerState(NamedTuple):
+    cpg: CPGState
+    load_filtered: tuple
+
+
+class ControlParams(NamedTuple):
+    """Every number the control law uses, flat, at one speed."""
+
+    weights: CPGWeights
+    s: float
+    tr: float
+    k1: float
+    k2: float
+    theta0: float
+    hip_vertical: bool
+    load_alpha: float       # low-pass factor per step (1 = raw load)
+    sw_hip: float
+    sw_hip_kp: float
+    sw_hip_kd: float
+    sw_len: float
+    sw_len_kp: float
+    sw_len_kd: float
+    st_hip: float
+    st_hip_kp: float
+    st_hip_kd: float
+    st_len: float
+    st_len_kp: float
+    st_len_kd: float
+
+
+def speed_parameters(cfg: EpisodeConfig, speed: float) -> dict[str, float]:
+    """The seven speed parameters at ``speed``: linear in the speed_map, else the config's values."""
+    base = {"s": cfg.cpg.s, "tr": cfg.cpg.tr,
+            "stance_hip_target": cfg.pd.stance.hip_target, "stance_hip_kp": cfg.pd.stance.hip_kp,
+            "stance_length_kp": cfg.pd.stance.length_kp,
+            "swing_length_target": cfg.pd.swing.length_target, "swing_length_kp": cfg.pd.swing.length_kp}
+    pts = cfg.speed_map
+    if not pts:
+        return base
+    if speed <= pts[0].speed:
+        return {k: getattr(pts[0], k) for k in SPEED_PARAMETERS}
+    for lo, hi in zip(pts, pts[1:]):
+        if speed <= hi.speed:
+            f = (speed - lo.speed) / (hi.speed - lo.speed)
+            return {k: (1 - f) * getattr(lo, k) + f * getattr(hi, k) for k in SPEED_PARAMETERS}
+    return {k: getattr(pts[-1], k) for k in SPEED_PARAMETERS}
+
+
+def control_params(cfg: EpisodeConfig, speed: float) -> ControlParams:
+    sp = speed_parameters(cfg, speed)
+    c, fb, sw, st = cfg.cpg, cfg.feedback, cfg.pd.swing, cfg.pd.stance
+    dt, tau = cfg.physics.timestep, fb.load_filter_tau
+    return ControlParams(
+        weights=CPGWeights(c.ta, c.beta, c.a, c.b, c.c), s=sp["s"], tr=sp["tr"],
+        k1=fb.k1, k2=fb.k2, theta0=fb.theta0, hip_vertical=fb.hip_reference == "vertical",
+        load_alpha=1.0 if tau == 0 else dt / (tau + dt),
+        sw_hip=sw.hip_target, sw_hip_kp=sw.hip_kp, sw_hip_kd=sw.hip_kd,
+        sw_len=sp["swing_length_target"], sw_len_kp=sp["swing_length_kp"], sw_len_kd=sw.length_kd,
+        st_hip=sp["stance_hip_target"], st_hip_kp=sp["stance_hip_kp"], st_hip_kd=st.hip_kd,
+        st_len=st.length_target, st_len_kp=sp["stance_length_kp"], st_len_kd=st.length_kd,
+    )
+
+
+def initial_controller_state(cfg: EpisodeConfig) -> ControllerState:
+    return ControllerState(initial_state(cfg.seed, cfg.cpg.init_noise), (0.0, 0.0, 0.0, 0.0))
+
+
+def control_step(state: ControllerState, sen: Sensors, p: ControlParams, dt: float
+                 ) -> tuple[ControllerState, Command]:
+    """Feedback into the CPG, one CPG step, then PD by the new phase of each leg."""
+    al = p.load_alpha
+    load = tuple(f + al * (l - f) for f, l in zip(state.load_filtered, sen.load))
+    feed_e, feed_f = [], []
+    for i in range(4):
+        theta = sen.hip[i] - sen.pitch if p.hip_vertical else sen.hip[i]
+        hip_fb = p.k1 * (theta - p.theta0)
+        feed_e.append(hip_fb)
+        feed_f.append(-hip_fb - p.k2 * load[i])  # eq. (1): negative load feedback to the flexor
+    cpg = cpg_step(state.cpg, p.weights, p.s, p.tr, feed_e, feed_f, dt)
+    torques, forces, swing = [], [], []
+    for i in range(4):
+        sw = cpg.uf[i] > 0.0
+        if sw:
+            tq = p.sw_hip_kp * (p.sw_hip - sen.hip[i]) - p.sw_hip_kd * sen.hip_rate[i]
+            fk = p.sw_len_kp * (p.sw_len - sen.length[i]) - p.sw_len_kd * sen.length_rate[i]
+        else:
+            tq = p.st_hip_kp * (p.st_hip - sen.hip[i]) - p.st_hip_kd * sen.hip_rate[i]
+            fk = p.st_len_kp * (p.st_len - sen.length[i]) - p.st_len_kd * sen.length_rate[i]
+        torques.append(tq)
+        forces.append(fk)
+        swing.append(sw)
+    return ControllerState(cpg, load), Command(tuple(torques), tuple(forces), tuple(swing))

@@ -1,0 +1,115 @@
+"""One episode: sense -> control -> actuate -> step -> record, until done, fallen or diverged."""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+import gaitsim
+from gaitsim.body import Body
+from gaitsim.config import EpisodeConfig, SpeedRamp
+from gaitsim.controller import control_params, control_step, initial_controller_state
+from gaitsim.record import TraceBuffer, write_episode
+
+
+@dataclass
+class EpisodeResult:
+    config: EpisodeConfig
+    traces: dict[str, np.ndarray]
+    status: str                 # ok | fell | diverged
+    end_time: float             # s, simulated time reached
+    reason: str = ""
+    physics: dict = field(default_factory=dict)
+    wall_time: float = 0.0      # s
+    steps: int = 0
+
+    @property
+    def steps_per_second(self) -> float:
+        return self.steps / self.wall_time if self.wall_time > 0 else float("nan")
+
+    def attrs(self) -> dict:
+        return {
+            "config": self.config.to_yaml(), "seed": self.config.seed, "status": self.status,
+            "end_time": self.end_time, "reason": self.reason, "name": self.config.name,
+            "physics": self.physics, "versions": versions(), "wall_time": self.wall_time,
+        }
+
+    def save(self, path: str | Path) -> Path:
+        return write_episode(path, self.traces, self.attrs())
+
+
+def versions() -> dict:
+    import h5py
+    from gaitsim._quiet import pybullet as pb
+    from importlib.metadata import version
+    return {"gaitsim": gaitsim.__version__, "pybullet": version("pybullet"), "pybullet_api": pb.getAPIVersion(),
+            "numpy": np.__version__, "h5py": h5py.__version__}
+
+
+def _finite(*values) -> bool:
+    return all(math.isfinite(v) for v in values)
+
+
+def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
+    """Run one episode headless. ``stop()`` returning True ends it early (Ctrl-C handling)."""
+    dt = cfg.physics.timestep
+    n_steps = int(round(cfg.duration / dt))
+    every = max(1, int(1.0 / (cfg.physics.record_rate * dt)))
+    buf = TraceBuffer(n_steps // every + 2)
+    d = buf.data
+    term = cfg.termination
+    ramp = isinstance(cfg.speed, SpeedRamp)
+    with Body(cfg) as body:
+        st_len = cfg.pd.stance.length_target
+        ini = cfg.initial
+        height = ini.height or body.standing_height(st_len, ini.hip)
+        body.reset(height, ini.pitch, ini.vx, ini.hip, st_len)
+        state = initial_controller_state(cfg)
+        params = control_params(cfg, cfg.speed_at(0.0))
+        status, reason, t = "ok", "", 0.0
+        t0 = time.perf_counter()
+        step = 0
+        for step in range(n_steps):
+            t = step * dt
+            if ramp:
+                params = control_params(cfg, cfg.speed_at(t))
+            sen = body.sense()
+            if not _finite(sen.x, sen.z, sen.pitch, sen.vx, *sen.hip, *sen.length, *sen.load):
+                status, reason = "diverged", "non-finite state or contact force"
+                break
+            if sen.z < term.min_height or abs(sen.pitch) > term.max_pitch:
+                status = "fell"
+                reason = f"torso height {sen.z:.3f} m" if sen.z < term.min_height else f"pitch {sen.pitch:.3f} rad"
+                break
+            state, cmd = control_step(state, sen, params, dt)
+            if step % every == 0:
+                r = buf.n
+                d["time"][r] = t
+                d["body/x"][r], d["body/z"][r], d["body/pitch"][r], d["body/vx"][r] = sen.x, sen.z, sen.pitch, sen.vx
+                d["body/speed_target"][r] = cfg.speed_at(t) if ramp else cfg.speed
+                d["legs/load"][r] = sen.load
+                d["legs/load_feedback"][r] = state.load_filtered
+                d["legs/contact"][r] = sen.contact
+                d["legs/swing"][r] = cmd.swing
+                d["legs/hip_angle"][r] = sen.hip
+                d["legs/length"][r] = sen.length
+                d["legs/hip_torque"][r] = cmd.hip_torque
+                d["legs/knee_force"][r] = cmd.knee_force
+                d["cpg/flexor"][r] = state.cpg.yf
+                d["cpg/extensor"][r] = state.cpg.ye
+                buf.n += 1
+            body.actuate(cmd.hip_torque, cmd.knee_force)
+            body.step()
+            if stop is not None and step % 1000 == 0 and stop():
+                status, reason = "interrupted", "stopped by the user"
+                break
+        else:
+            t = n_steps * dt
+            step = n_steps
+        wall = time.perf_counter() - t0
+        physics = body.physics_settings()
+    physics["record_rate"] = 1.0 / (every * dt)
+    return EpisodeResult(cfg, buf.trimmed(), status, t, reason, physics, wall, step)

@@ -1,0 +1,101 @@
+"""Trace buffers and the HDF5 episode file (layout documented in docs/hdf5.md).
+
+Files are written atomically: to a temporary file in the target folder, flushed, then
+``os.replace``d onto the final name, so a reader never sees a half-written result.
+"""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from gaitsim import LEGS
+
+# name -> (per-leg?, dtype, unit, description)
+TRACES = {
+    "time": (False, "f8", "s", "simulation time"),
+    "body/x": (False, "f8", "m", "torso centre of mass, forward position"),
+    "body/z": (False, "f8", "m", "torso centre of mass, height above ground"),
+    "body/pitch": (False, "f8", "rad", "torso pitch, positive nose-down (as in the paper)"),
+    "body/vx": (False, "f8", "m/s", "torso forward velocity"),
+    "body/speed_target": (False, "f8", "m/s", "target speed selecting the speed parameters"),
+    "legs/load": (True, "f8", "N", "foot load: sum of foot-ground contact normal forces (raw)"),
+    "legs/load_feedback": (True, "f8", "N", "foot load as fed to the CPG (after the optional low-pass)"),
+    "legs/contact": (True, "?", "", "foot touches the ground"),
+    "legs/swing": (True, "?", "", "CPG phase: swing while the flexor output y_f > 0"),
+    "legs/hip_angle": (True, "f8", "rad", "hip joint angle relative to the torso, positive = leg forward"),
+    "legs/length": (True, "f8", "m", "leg length, hip to foot centre"),
+    "legs/hip_torque": (True, "f8", "N m", "commanded hip torque"),
+    "legs/knee_force": (True, "f8", "N", "commanded knee force, positive extends"),
+    "cpg/flexor": (True, "f8", "", "flexor half-centre output y_f"),
+    "cpg/extensor": (True, "f8", "", "extensor half-centre output y_e"),
+}
+
+
+class TraceBuffer:
+    """Preallocated arrays filled row by row during an episode."""
+
+    def __init__(self, n: int):
+        self.n = 0
+        self.data = {k: np.zeros((n, 4) if leg else n, dtype=dt) for k, (leg, dt, _, _) in TRACES.items()}
+
+    def trimmed(self) -> dict[str, np.ndarray]:
+        return {k: v[: self.n] for k, v in self.data.items()}
+
+
+def write_episode(path: str | Path, traces: dict[str, np.ndarray], attrs: dict) -> Path:
+    """Write one episode file atomically. ``attrs`` become root attributes (dicts as JSON)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["format"] = "gaitsim-episode/1"
+            f.attrs["legs"] = ",".join(LEGS)
+            f.attrs["conventions"] = ("SI units; angles in rad; pitch positive nose-down; hip angle positive "
+                                      "= leg forward of the torso normal; per-leg columns in 'legs' order")
+            for k, v in attrs.items():
+                f.attrs[k] = json.dumps(v) if isinstance(v, (dict, list)) else v
+            for name, arr in traces.items():
+                ds = f.create_dataset(name, data=arr, compression=None)
+                _, _, unit, desc = TRACES.get(name, (None, None, "", ""))
+                ds.attrs["unit"] = unit
+                ds.attrs["description"] = desc
+            f.flush()
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+class EpisodeFileError(ValueError):
+    """A file that is not a readable gaitsim episode."""
+
+
+def read_episode(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:
+    """(traces, attrs) of an episode file; EpisodeFileError if it is corrupt or foreign."""
+    path = Path(path)
+    try:
+        with h5py.File(path, "r") as f:
+            if f.attrs.get("format") != "gaitsim-episode/1":
+                raise EpisodeFileError(f"{path}: not a gaitsim episode file (no format attribute)")
+            traces = {}
+            f.visititems(lambda n, o: traces.__setitem__(n, o[()]) if isinstance(o, h5py.Dataset) else None)
+            attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+    except EpisodeFileError:
+        raise
+    except (OSError, KeyError, ValueError) as exc:
+        raise EpisodeFileError(f"{path}: cannot read as HDF5 ({exc})") from None
+    missing = [k for k in TRACES if k not in traces]
+    if missing:
+        raise EpisodeFileError(f"{path}: missing datasets {missing}")
+    for k in ("physics", "versions"):
+        if k in attrs:
+            attrs[k] = json.loads(attrs[k])
+    return traces, attrs

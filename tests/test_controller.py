@@ -1,0 +1,46 @@
+"""The control law, driven with fake sensors (no physics engine)."""
+from gaitsim.config import config_from_dict
+from gaitsim.controller import ControllerState, Sensors, control_params, control_step
+from gaitsim.cpg import CPGState
+
+
+def sensors(hip=0.0, load=0.0, length=0.13):
+    z4 = (0.0,) * 4
+    return Sensors(0.0, 0.2, 0.0, 0.0, 0.0, (hip,) * 4, z4, (length,) * 4, z4, (load,) * 4, (load > 0,) * 4)
+
+
+def flexor_after(k2, load, steps=50):
+    cfg = config_from_dict({"feedback": {"k2": k2}})
+    p = control_params(cfg, 1.1)
+    st = ControllerState(CPGState((0.5,) * 4, (0.0,) * 4, (0.0,) * 4, (0.0,) * 4), (0.0,) * 4)
+    for _ in range(steps):
+        st, cmd = control_step(st, sensors(hip=-0.5, load=load), p, 0.001)
+    return st.cpg.uf[0]
+
+
+def test_load_feedback_inhibits_flexor():
+    assert flexor_after(0.08, 17.0) < flexor_after(0.0, 17.0) - 0.5
+    assert flexor_after(0.08, 0.0) == flexor_after(0.0, 0.0)  # unloaded: no effect
+
+
+def test_pd_follows_phase():
+    cfg = config_from_dict({})
+    p = control_params(cfg, 1.1)
+    stance = ControllerState(CPGState((1.0,) * 4, (-1.0,) * 4, (0.0,) * 4, (0.0,) * 4), (0.0,) * 4)
+    _, cmd = control_step(stance, sensors(hip=0.0, length=0.10), p, 0.001)
+    assert cmd.swing == (False,) * 4
+    assert all(t < 0 for t in cmd.hip_torque)     # stance target -0.438 rad: push the leg back
+    assert all(f > 0 for f in cmd.knee_force)     # extend towards 0.130 m
+    swing = ControllerState(CPGState((-1.0,) * 4, (1.0,) * 4, (0.0,) * 4, (0.0,) * 4), (0.0,) * 4)
+    _, cmd = control_step(swing, sensors(hip=0.0, length=0.10), p, 0.001)
+    assert cmd.swing == (True,) * 4
+    assert all(t > 0 for t in cmd.hip_torque)     # swing target +1.312 rad: forward
+    assert all(f < 0 for f in cmd.knee_force)     # retract towards 0.057 m
+
+
+def test_speed_map_interpolates():
+    from gaitsim.controller import speed_parameters
+    pt = dict(s=1.0, tr=0.05, stance_hip_target=-0.4, stance_hip_kp=8, stance_length_kp=2000,
+              swing_length_target=0.06, swing_length_kp=1800)
+    cfg = config_from_dict({"speed": 1.5, "speed_map": [{"speed": 1.0, **pt}, {"speed": 2.0, **pt, "s": 2.0}]})
+    assert speed_parameters(cfg, 1.5)["s"] == 1.5

@@ -1,0 +1,90 @@
+"""Episodes end to end: the file layout, determinism, every shipped config, a trot."""
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+import pytest
+
+from gaitsim import run_episode
+from gaitsim.analysis import classify_file
+from gaitsim.config import load_config
+from gaitsim.record import TRACES
+from tests.conftest import ROOT
+
+CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))
+EPISODE_CONFIGS = [p for p in CONFIGS if "sweep" not in p.read_text()]
+
+
+@pytest.fixture(scope="module")
+def smoke_file(tmp_path_factory):
+    cfg = load_config(ROOT / "configs" / "smoke.yaml")
+    path = tmp_path_factory.mktemp("ep") / "smoke.h5"
+    run_episode(cfg).save(path)
+    return path
+
+
+def test_smoke_file_has_documented_layout(smoke_file):
+    with h5py.File(smoke_file) as f:
+        for name, (per_leg, _, unit, _) in TRACES.items():
+            ds = f[name]
+            assert ds.shape[0] == f["time"].shape[0]
+            assert ds.ndim == (2 if per_leg else 1)
+            assert ds.attrs["unit"] == unit
+        assert f.attrs["legs"] == "LF,RF,LH,RH"
+        for key in ("config", "seed", "status", "versions", "physics", "end_time"):
+            assert key in f.attrs
+        assert f.attrs["status"] == "ok"
+        rate = 1.0 / np.median(np.diff(f["time"][()]))
+        assert rate >= 200
+        assert "nose-down" in f["body/pitch"].attrs["description"]
+
+
+def test_same_seed_same_traces_different_seed_differs():
+    cfg = load_config(ROOT / "configs" / "smoke.yaml", ["duration=1"])
+    a, b = run_episode(cfg), run_episode(cfg)
+    for k in a.traces:
+        assert np.array_equal(a.traces[k], b.traces[k]), k
+    c = run_episode(load_config(ROOT / "configs" / "smoke.yaml", ["duration=1", "seed=7"]))
+    assert not np.array_equal(a.traces["cpg/flexor"], c.traces["cpg/flexor"])
+
+
+@pytest.mark.parametrize("path", EPISODE_CONFIGS, ids=lambda p: p.name)
+def test_every_shipped_config_loads_and_steps(path):
+    cfg = load_config(path, ["duration=1"])
+    r = run_episode(cfg)
+    assert r.status == "ok", r.reason
+    for k, v in r.traces.items():
+        if v.dtype.kind == "f":
+            assert np.isfinite(v).all(), k
+
+
+def test_trot_without_load_feedback(tmp_path):
+    cfg = load_config(ROOT / "configs" / "trot.yaml", ["duration=10", "analysis.warmup=3"])
+    path = run_episode(cfg).save(tmp_path / "trot.h5")
+    row = classify_file(path)
+    assert row["status"] == "ok"
+    assert abs(row["lag1"]) < 0.05 and abs(row["lag2"]) < 0.05
+    assert abs(abs(row["lag_fore"]) - 0.5) < 0.05
+    assert row["gait"] == "trot"
+
+
+def test_cli_run_and_classify(tmp_path):
+    out = tmp_path / "s.h5"
+    cmd = [sys.executable, "-m", "gaitsim_cli.main"]
+    r = subprocess.run(cmd + ["run", str(ROOT / "configs" / "smoke.yaml"), "--out", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "gait" in r.stdout and out.exists()
+    r = subprocess.run(cmd + ["classify", str(out), "--format", "csv"], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.startswith("name,") or "file" in r.stdout.splitlines()[0]
+
+
+def test_cli_rejects_bad_key(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("speed: 1.0\nfeedbak:\n  k2: 0.1\n")
+    r = subprocess.run([sys.executable, "-m", "gaitsim_cli.main", "run", str(bad), "--out", str(tmp_path / "x.h5")],
+                       capture_output=True, text=True)
+    assert r.returncode == 2
+    assert "feedbak" in r.stderr and "did you mean 'feedback'" in r.stderr and "bad.yaml:2" in r.stderr
+    assert not (tmp_path / "x.h5").exists()

@@ -1,0 +1,78 @@
+"""The shipped URDF: masses, the planar lock, standing loads."""
+import math
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from gaitsim._quiet import pybullet as pb
+from gaitsim.body import Body
+from gaitsim.config import config_from_dict
+from gaitsim.model import DUMMY_MASS, Geometry, bundled_urdf, quadruped_urdf
+
+URDFS = sorted((bundled_urdf().parents[1]).glob("*/*.urdf"))
+
+
+def test_shipped_urdf_is_generated_from_geometry():
+    assert bundled_urdf().read_text() == quadruped_urdf(Geometry())
+
+
+@pytest.mark.parametrize("urdf", URDFS, ids=lambda p: p.parent.name)
+def test_urdf_masses_match_paper(urdf):
+    links = {l.get("name"): float(l.find("inertial/mass").get("value"))
+             for l in ET.parse(urdf).getroot().iter("link") if l.find("inertial") is not None}
+    assert links["torso"] == pytest.approx(4.0)
+    for leg in ("LF", "RF", "LH", "RH"):
+        assert links[f"{leg}_upper"] == pytest.approx(0.5)
+        assert links[f"{leg}_lower"] == pytest.approx(0.2)
+        assert links[f"{leg}_foot"] == pytest.approx(0.05)
+    dummies = [m for n, m in links.items() if n.startswith("base_")]
+    assert sum(links.values()) - sum(dummies) == pytest.approx(7.0)
+    assert all(m <= DUMMY_MASS for m in dummies)
+
+
+def _cfg(**kw):
+    return config_from_dict({"duration": 1.0, **kw})
+
+
+def test_planar_lock_keeps_y_roll_yaw_zero():
+    """Push the torso hard off-plane and spin it: it stays in the x-z plane."""
+    with Body(_cfg()) as body:
+        body.reset(0.3, 0.2, 1.0, 0.3, 0.12)
+        c, r = body.client, body.robot
+        for i in range(2000):
+            pb.applyExternalForce(r, body.torso, [50, 80, 30], [0.1, 0.05, 0], pb.WORLD_FRAME, physicsClientId=c)
+            pb.applyExternalTorque(r, body.torso, [10, 5, 7], pb.WORLD_FRAME, physicsClientId=c)
+            body.actuate([1, -1, 2, -2], [5, 0, -5, 10])
+            body.step()
+            if i % 100 == 0:
+                pos, orn = pb.getLinkState(r, body.torso, physicsClientId=c)[4:6]
+                m = pb.getMatrixFromQuaternion(orn)  # row-major 3x3
+                # the torso's y axis stays the world's y axis: no roll, no yaw (any pitch)
+                assert abs(pos[1]) < 1e-9 and abs(m[4] - 1.0) < 1e-9 and abs(m[1]) < 1e-9 and abs(m[7]) < 1e-9
+
+
+def test_standing_loads_sum_to_weight():
+    """Held by stance PD with the CPG off, the four foot loads carry m*g within 2%."""
+    cfg = _cfg()
+    with Body(cfg) as body:
+        st = cfg.pd.stance
+        body.reset(body.standing_height(st.length_target), 0.0, 0.0, 0.0, st.length_target)
+        for _ in range(3000):
+            s = body.sense()
+            body.actuate([-20 * h - 1.0 * w for h, w in zip(s.hip, s.hip_rate)],
+                         [st.length_kp * (st.length_target - l) - st.length_kd * v
+                          for l, v in zip(s.length, s.length_rate)])
+            body.step()
+        loads = body.sense().load
+        total = sum(loads)
+        weight = 7.0 * cfg.physics.gravity
+        assert total == pytest.approx(weight, rel=0.02)
+        assert all(l > 0.15 * weight for l in loads)  # every foot carries some of it
+
+
+def test_urdf_with_wrong_mass_is_rejected(tmp_path):
+    from gaitsim.config import ConfigError
+    bad = tmp_path / "heavy.urdf"
+    bad.write_text(quadruped_urdf(Geometry(torso_mass=5.0)))
+    with pytest.raises(ConfigError, match="total mass"):
+        Body(config_from_dict({"model": {"urdf": str(bad)}}))
