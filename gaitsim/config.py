@@ -302,10 +302,18 @@ def read_yaml(path: str | Path) -> tuple[dict, yaml.Node | None]:
     return data, root
 
 
+def _merge(defaults: dict, data: dict) -> dict:
+    """``data`` laid over ``defaults``, section by section, so a partial section keeps the rest."""
+    out = dict(defaults)
+    for k, v in data.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
 def config_from_dict(data: dict, source: str = "<config>", base_dir: Path | None = None,
                      overrides: list[str] | None = None, root: yaml.Node | None = None) -> EpisodeConfig:
     """Validate a mapping (plus ``KEY=VALUE`` overrides) into a resolved EpisodeConfig."""
-    data = dict(data)
+    data = _merge(EpisodeConfig().model_dump(mode="json"), data)
     for text in overrides or []:
         key, value = parse_override(text)
         head = key.split(".")[0]
