@@ -6,9 +6,10 @@ that resolved form is what an HDF5 file stores, so an episode can be rerun from 
 """
 from __future__ import annotations
 
+import copy
 import difflib
 from pathlib import Path
-from typing import Any, Literal, Optional, Union
+from typing import Any, Literal, Optional, Union, get_args
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -18,8 +19,17 @@ class ConfigError(ValueError):
     """A config that cannot be used; the message names the file, the key and what was expected."""
 
 
+class KeyProblem(ValueError):
+    """A cross-field check that failed, pinned to one ``key`` of the model it was raised in."""
+
+    def __init__(self, key: str, message: str):
+        super().__init__(message)
+        self.key = key
+
+
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    # NaN and infinity are never meaningful config values (they only make the physics diverge).
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
 
 
 PositiveFloat = Field(gt=0)
@@ -119,7 +129,8 @@ class PhysicsConfig(_Strict):
     @model_validator(mode="after")
     def _soft_contact_pair(self):
         if (self.contact_stiffness is None) != (self.contact_damping is None):
-            raise ValueError("contact_stiffness and contact_damping must be given together")
+            raise KeyProblem("contact_damping" if self.contact_damping is None else "contact_stiffness",
+                             "contact_stiffness and contact_damping must be given together")
         return self
 
 
@@ -167,16 +178,17 @@ class EpisodeConfig(_Strict):
     @model_validator(mode="after")
     def _speed_covered(self):
         if isinstance(self.speed, (int, float)) and self.speed <= 0:
-            raise ValueError("speed must be > 0 m/s")
+            raise KeyProblem("speed", f"expected a speed > 0 m/s, got {self.speed!r}")
         if not self.speed_map:
             return self
         speeds = [p.speed for p in self.speed_map]
         if speeds != sorted(speeds) or len(set(speeds)) != len(speeds):
-            raise ValueError("speed_map speeds must be strictly increasing")
+            raise KeyProblem("speed_map", f"the speeds must be strictly increasing, got {speeds}")
         lo_hi = (self.speed.lo, self.speed.hi) if isinstance(self.speed, SpeedRamp) else (self.speed, self.speed)
         if lo_hi[0] < speeds[0] - 1e-9 or lo_hi[1] > speeds[-1] + 1e-9:
-            raise ValueError(f"speed {lo_hi[0]:g}..{lo_hi[1]:g} m/s is outside the speed_map range "
-                             f"{speeds[0]:g}..{speeds[-1]:g} m/s")
+            shown = f"{lo_hi[0]:g}" if lo_hi[0] == lo_hi[1] else f"{lo_hi[0]:g}..{lo_hi[1]:g}"
+            raise KeyProblem("speed", f"expected a speed within the speed_map range {speeds[0]:g}..{speeds[-1]:g} "
+                                      f"m/s, got {shown} m/s")
         return self
 
     def speed_at(self, t: float) -> float:
@@ -206,9 +218,35 @@ def valid_keys(model: type[BaseModel] = EpisodeConfig, prefix: str = "") -> list
     return keys
 
 
+def _suggestion_keys() -> list[str]:
+    """valid_keys() plus the keys of a speed_map entry, its index written '#'."""
+    return valid_keys() + [f"speed_map.#.{k}" for k in SpeedPoint.model_fields]
+
+
 def suggest(key: str) -> str:
-    close = difflib.get_close_matches(key, valid_keys(), n=1, cutoff=0.6)
-    return f" (did you mean '{close[0]}'?)" if close else ""
+    """' (did you mean 'feedback.k2'?)' for a mistyped dotted key, or '' when nothing is close.
+
+    Keys in the same section are preferred; a bare leaf that exists in one or two sections
+    (``k2`` -> ``feedback.k2``) is suggested with its section.
+    """
+    parts = str(key).split(".")
+    indices = [p for p in parts if p.isdigit()]
+    norm = ".".join("#" if p.isdigit() else p for p in parts)
+    cands = _suggestion_keys()
+    parent = norm.rpartition(".")[0]
+    same = [c for c in cands if c.rpartition(".")[0] == parent]
+    close = (difflib.get_close_matches(norm, same, n=1, cutoff=0.6)
+             or difflib.get_close_matches(norm, cands, n=1, cutoff=0.6))
+    if not close:
+        close = [c for c in cands if "#" not in c and c.rpartition(".")[2] == parts[-1] and c != norm][:2]
+    if not close:
+        return ""
+
+    def fill(c: str) -> str:
+        it = iter(indices)
+        return ".".join(next(it, "0") if p == "#" else p for p in c.split("."))
+
+    return " (did you mean " + " or ".join(f"'{fill(c)}'" for c in close) + "?)"
 
 
 def _line_of(node: yaml.Node | None, path: tuple) -> int | None:
@@ -230,22 +268,119 @@ def _line_of(node: yaml.Node | None, path: tuple) -> int | None:
     return line
 
 
-def _format_validation(err: ValidationError, source: str, root: yaml.Node | None) -> str:
-    lines = []
-    for e in err.errors():
-        loc = tuple(p for p in e["loc"] if not (isinstance(p, str) and p in ("float", "SpeedRamp")))
+def _model_of(annotation) -> type[BaseModel] | None:
+    """The pydantic model inside an annotation (``X``, ``Optional[X]``, ``list[X]``, ``Union[float, X]``)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in get_args(annotation):
+        m = _model_of(arg)
+        if m is not None:
+            return m
+    return None
+
+
+def _description(loc: tuple) -> str:
+    """The schema's description (meaning and unit) of the field at ``loc``, or ''."""
+    model, field = EpisodeConfig, None
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        if model is None or part not in model.model_fields:
+            return ""
+        field = model.model_fields[part]
+        model = _model_of(field.annotation)
+    return (field.description or "") if field is not None else ""
+
+
+def _num(v) -> str:
+    return f"{v:g}" if isinstance(v, (int, float)) and not isinstance(v, bool) else str(v)
+
+
+_EXPECTED = {
+    "greater_than": "expected a value > {gt}",
+    "greater_than_equal": "expected a value >= {ge}",
+    "less_than": "expected a value < {lt}",
+    "less_than_equal": "expected a value <= {le}",
+    "float_type": "expected a number", "float_parsing": "expected a number",
+    "finite_number": "expected a finite number",
+    "int_type": "expected a whole number", "int_parsing": "expected a whole number",
+    "int_from_float": "expected a whole number",
+    "bool_type": "expected true or false", "bool_parsing": "expected true or false",
+    "string_type": "expected a text string",
+    "literal_error": "expected one of {expected}",
+    "model_type": "expected a mapping of keys", "dict_type": "expected a mapping of keys",
+    "model_attributes_type": "expected a mapping of keys",
+    "list_type": "expected a list",
+}
+
+SPEED_EXPECTED = "expected a number (m/s) or a mapping {start, end, accel}"
+MAX_LINES = 6
+
+
+def _format_validation(err: ValidationError, source: str, root: yaml.Node | None,
+                       overrides: dict[str, str] | None = None) -> str:
+    """One line per problem: ``where: key 'a.b': expected ..., got ...`` (where = file:line or --set)."""
+    overrides = overrides or {}
+    errors = []
+    all_errors = err.errors()
+    # speed is a number or a ramp mapping: report the branch the user meant, once.
+    speed_given = [e["input"] for e in all_errors if tuple(e["loc"][:2]) == ("speed", "float")]
+    speed_is_ramp = bool(speed_given) and isinstance(speed_given[0], dict)
+    speed_reported = False
+    for e in all_errors:
+        loc = tuple(e["loc"])
+        if loc[:1] == ("speed",) and len(loc) > 1 and loc[1] in ("float", "SpeedRamp"):
+            if speed_is_ramp and loc[1] == "SpeedRamp":
+                e = dict(e, loc=("speed",) + loc[2:])
+            elif speed_is_ramp or speed_reported:
+                continue
+            else:
+                e = dict(e, loc=("speed",), type="speed_type", input=speed_given[0] if speed_given else e.get("input"))
+                speed_reported = True
+        ctx_err = (e.get("ctx") or {}).get("error")
+        if isinstance(ctx_err, KeyProblem):
+            e = dict(e, loc=tuple(e["loc"]) + tuple(ctx_err.key.split(".")), type="key_problem")
+        errors.append(e)
+
+    def where(loc: tuple) -> str:
+        key = ".".join(str(p) for p in loc)
+        for o, text in overrides.items():
+            if key and (key == o or key.startswith(o + ".") or o.startswith(key + ".")):
+                return f"--set {text!r}"
+        line = _line_of(root, loc)
+        return f"{source}:{line}" if line else source
+
+    lines: list[str] = []
+    missing: dict[tuple, list[str]] = {}
+    for e in errors:
+        loc, kind = tuple(e["loc"]), e["type"]
         key = ".".join(str(p) for p in loc) or "<top level>"
-        where = _line_of(root, loc)
-        at = f"{source}:{where}" if where else source
-        if e["type"] == "extra_forbidden":
+        if kind == "missing":
+            missing.setdefault(loc[:-1], []).append(str(loc[-1]))
+            continue
+        got = e.get("input")
+        shown = "" if isinstance(got, (dict, list)) and kind != "speed_type" else f", got {got!r}"
+        if kind == "extra_forbidden":
             msg = f"unknown key '{key}'{suggest(key)}"
+        elif kind == "speed_type":
+            msg = f"key 'speed': {SPEED_EXPECTED}{shown}"
+        elif kind == "key_problem":
+            msg = f"key '{key}': {e['ctx']['error']}"
         else:
-            got = e.get("input")
-            shown = "" if isinstance(got, (dict, list)) else f" (got {got!r})"
-            msg = f"key '{key}': {e['msg']}{shown}"
-        if msg not in [m.split(": ", 1)[-1] for m in lines]:
-            lines.append(f"{at}: {msg}")
-    return "\n".join(dict.fromkeys(lines))
+            template = _EXPECTED.get(kind)
+            ctx = {k: _num(v) for k, v in (e.get("ctx") or {}).items()}
+            expected = template.format(**ctx) if template else e["msg"].removeprefix("Value error, ")
+            desc = _description(loc)
+            msg = f"key '{key}': {expected}{f' ({desc})' if desc else ''}{shown}"
+        lines.append(f"{where(loc)}: {msg}")
+    for parent, names in missing.items():
+        key = ".".join(str(p) for p in parent) or "<top level>"
+        what = "key" if len(names) == 1 else "keys"
+        lines.append(f"{where(parent)}: key '{key}': missing required {what} " + ", ".join(names))
+    lines = list(dict.fromkeys(lines))
+    if len(lines) > MAX_LINES:
+        lines = lines[:MAX_LINES - 1] + [f"... and {len(lines) - MAX_LINES + 1} more problems"]
+    return "\n".join(lines)
 
 
 def parse_override(text: str) -> tuple[str, Any]:
@@ -259,7 +394,8 @@ def parse_override(text: str) -> tuple[str, Any]:
     try:
         value = yaml.safe_load(raw) if raw.strip() else None
     except yaml.YAMLError as exc:
-        raise ConfigError(f"--set {text!r}: cannot parse value {raw!r}: {exc}") from None
+        reason = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ConfigError(f"--set {text!r}: cannot parse the value {raw!r} ({reason})") from None
     return key, value
 
 
@@ -278,6 +414,26 @@ def set_dotted(data: dict, key: str, value: Any, source: str = "--set") -> None:
     node[parts[-1]] = value
 
 
+def _duplicate_key(node: yaml.Node | None, prefix: str = "") -> str | None:
+    """'key' (line a and b) of the first mapping key given twice, which YAML would silently drop."""
+    if isinstance(node, yaml.MappingNode):
+        seen: dict[str, int] = {}
+        for k, v in node.value:
+            name = f"{prefix}{k.value}"
+            if name in seen:
+                return f"{seen[name]}: key '{name}' is given twice (lines {seen[name]} and {k.start_mark.line + 1})"
+            seen[name] = k.start_mark.line + 1
+            found = _duplicate_key(v, name + ".")
+            if found:
+                return found
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            found = _duplicate_key(item, f"{prefix}{i}.")
+            if found:
+                return found
+    return None
+
+
 def read_yaml(path: str | Path) -> tuple[dict, yaml.Node | None]:
     """A YAML file as a mapping, with its node tree for line numbers; ConfigError otherwise."""
     path = Path(path)
@@ -291,6 +447,8 @@ def read_yaml(path: str | Path) -> tuple[dict, yaml.Node | None]:
         data = yaml.safe_load(text)
     except UnicodeDecodeError:
         raise ConfigError(f"{path}: not a text file, expected YAML") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read the config file ({exc.strerror})") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f":{mark.line + 1}" if mark else ""
@@ -299,6 +457,9 @@ def read_yaml(path: str | Path) -> tuple[dict, yaml.Node | None]:
         raise ConfigError(f"{path}: the config file is empty, expected a mapping of keys")
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: expected a mapping of keys at the top level, got a {type(data).__name__}")
+    dup = _duplicate_key(root)
+    if dup:
+        raise ConfigError(f"{path}:{dup}")
     return data, root
 
 
@@ -312,22 +473,31 @@ def _merge(defaults: dict, data: dict) -> dict:
 
 def config_from_dict(data: dict, source: str = "<config>", base_dir: Path | None = None,
                      overrides: list[str] | None = None, root: yaml.Node | None = None) -> EpisodeConfig:
-    """Validate a mapping (plus ``KEY=VALUE`` overrides) into a resolved EpisodeConfig."""
-    data = _merge(EpisodeConfig().model_dump(mode="json"), data)
+    """Validate a mapping (plus ``KEY=VALUE`` overrides) into a resolved EpisodeConfig.
+
+    ``data`` is not modified (overrides go into a deep copy).
+    """
+    data = _merge(EpisodeConfig().model_dump(mode="json"), copy.deepcopy(data))
+    overridden: dict[str, str] = {}
     for text in overrides or []:
         key, value = parse_override(text)
         head = key.split(".")[0]
         if head not in EpisodeConfig.model_fields:
             raise ConfigError(f"--set {text!r}: unknown key '{key}'{suggest(key)}")
-        set_dotted(data, key, value)
+        set_dotted(data, key, value, f"--set {text!r}")
+        overridden[key] = text
     try:
         cfg = EpisodeConfig.model_validate(data)
     except ValidationError as err:
-        raise ConfigError(_format_validation(err, source, root)) from None
+        raise ConfigError(_format_validation(err, source, root, overridden)) from None
     if cfg.model.urdf and base_dir is not None and not Path(cfg.model.urdf).is_absolute():
         cfg.model.urdf = str((base_dir / cfg.model.urdf).resolve())
-    if cfg.model.urdf and not Path(cfg.model.urdf).exists():
-        raise ConfigError(f"{source}: key 'model.urdf': file {cfg.model.urdf} does not exist")
+    if cfg.model.urdf and not Path(cfg.model.urdf).is_file():
+        by_set = [t for k, t in overridden.items() if k in ("model", "model.urdf")]
+        line = _line_of(root, ("model", "urdf"))
+        at = f"--set {by_set[-1]!r}" if by_set else (f"{source}:{line}" if line else source)
+        what = "is a folder, expected a URDF file" if Path(cfg.model.urdf).is_dir() else "does not exist"
+        raise ConfigError(f"{at}: key 'model.urdf': {cfg.model.urdf} {what}")
     return cfg
 
 
