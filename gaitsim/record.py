@@ -1,10 +1,12 @@
 """Trace buffers and the HDF5 episode file (layout documented in docs/hdf5.md).
 
-Files are written atomically: to a temporary file in the target folder, flushed, then
-``os.replace``d onto the final name, so a reader never sees a half-written result.
+Files are written atomically: built in memory, written to a temporary file in the target
+folder, fsynced, then ``os.replace``d onto the final name, so a reader never sees a
+half-written result and a failed write (full disk, Ctrl-C) leaves nothing behind.
 """
 from __future__ import annotations
 
+import io
 import json
 import os
 import tempfile
@@ -47,30 +49,74 @@ class TraceBuffer:
         return {k: v[: self.n] for k, v in self.data.items()}
 
 
+class EpisodeWriteError(OSError):
+    """An episode file that could not be written (folder missing or unwritable, disk full, ...)."""
+
+    def __str__(self) -> str:
+        return self.strerror or super().__str__()
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def _reason(exc: OSError) -> str:
+    return exc.strerror or str(exc) or type(exc).__name__
+
+
+def _image(traces: dict[str, np.ndarray], attrs: dict) -> bytes:
+    """The complete HDF5 file, built in memory (so a full disk cannot leave HDF5 half-closed)."""
+    buf = io.BytesIO()
+    with h5py.File(buf, "w") as f:
+        f.attrs["format"] = "gaitsim-episode/1"
+        f.attrs["legs"] = ",".join(LEGS)
+        f.attrs["conventions"] = ("SI units; angles in rad; pitch positive nose-down; hip angle positive "
+                                  "= leg forward of the torso normal; per-leg columns in 'legs' order")
+        for k, v in attrs.items():
+            f.attrs[k] = json.dumps(v) if isinstance(v, (dict, list)) else v
+        for name, arr in traces.items():
+            ds = f.create_dataset(name, data=arr, compression=None)
+            _, _, unit, desc = TRACES.get(name, (None, None, "", ""))
+            ds.attrs["unit"] = unit
+            ds.attrs["description"] = desc
+    return buf.getvalue()
+
+
 def write_episode(path: str | Path, traces: dict[str, np.ndarray], attrs: dict) -> Path:
-    """Write one episode file atomically. ``attrs`` become root attributes (dicts as JSON)."""
+    """Write one episode file atomically. ``attrs`` become root attributes (dicts as JSON).
+
+    The file is built in memory, written to a hidden temporary file in the target folder,
+    fsynced and renamed onto ``path``; on any failure (or Ctrl-C) the temporary file is removed
+    and nothing appears under ``path``. Raises EpisodeWriteError (an OSError) with a one-line reason.
+    """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    image = _image(traces, attrs)
     try:
-        with h5py.File(tmp, "w") as f:
-            f.attrs["format"] = "gaitsim-episode/1"
-            f.attrs["legs"] = ",".join(LEGS)
-            f.attrs["conventions"] = ("SI units; angles in rad; pitch positive nose-down; hip angle positive "
-                                      "= leg forward of the torso normal; per-leg columns in 'legs' order")
-            for k, v in attrs.items():
-                f.attrs[k] = json.dumps(v) if isinstance(v, (dict, list)) else v
-            for name, arr in traces.items():
-                ds = f.create_dataset(name, data=arr, compression=None)
-                _, _, unit, desc = TRACES.get(name, (None, None, "", ""))
-                ds.attrs["unit"] = unit
-                ds.attrs["description"] = desc
-            f.flush()
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        blocker = next((p for p in [path.parent, *path.parent.parents] if p.exists()), None)
+        if blocker is not None and not blocker.is_dir():
+            raise EpisodeWriteError(exc.errno, f"cannot create folder {path.parent}: {blocker} is a file") from None
+        raise EpisodeWriteError(exc.errno, f"cannot create folder {path.parent}: {_reason(exc)}") from None
+    if path.is_dir():
+        raise EpisodeWriteError(21, f"cannot write {path}: it is a folder")
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        with os.fdopen(fd, "wb") as fh:
+            os.fchmod(fh.fileno(), 0o666 & ~_umask())  # mkstemp makes it 0600; a result is a normal file
+            fh.write(image)
+            fh.flush()
+            os.fsync(fh.fileno())
         os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        tmp = None
+    except OSError as exc:
+        raise EpisodeWriteError(exc.errno, f"cannot write {path}: {_reason(exc)}") from None
+    finally:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
     return path
 
 
@@ -90,12 +136,16 @@ def read_episode(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:
             attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
     except EpisodeFileError:
         raise
-    except (OSError, KeyError, ValueError) as exc:
-        raise EpisodeFileError(f"{path}: cannot read as HDF5 ({exc})") from None
+    except Exception as exc:  # h5py raises OSError, RuntimeError, KeyError, ... for damaged files
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise EpisodeFileError(f"{path}: cannot read as HDF5 ({reason})") from None
     missing = [k for k in TRACES if k not in traces]
     if missing:
         raise EpisodeFileError(f"{path}: missing datasets {missing}")
     for k in ("physics", "versions"):
         if k in attrs:
-            attrs[k] = json.loads(attrs[k])
+            try:
+                attrs[k] = json.loads(attrs[k])
+            except (TypeError, ValueError):
+                raise EpisodeFileError(f"{path}: attribute '{k}' is not valid JSON") from None
     return traces, attrs
