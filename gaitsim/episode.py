@@ -19,7 +19,7 @@ from gaitsim.record import TraceBuffer, write_episode
 class EpisodeResult:
     config: EpisodeConfig
     traces: dict[str, np.ndarray]
-    status: str                 # ok | fell | diverged
+    status: str                 # ok | fell | diverged | interrupted
     end_time: float             # s, simulated time reached
     reason: str = ""
     physics: dict = field(default_factory=dict)
@@ -53,6 +53,13 @@ def _finite(*values) -> bool:
     return all(math.isfinite(v) for v in values)
 
 
+def _nonfinite(sen) -> str:
+    """Which sensed quantities are NaN or infinite (the 'diverged' reason)."""
+    bad = [name for name in ("x", "z", "pitch", "vx", "hip", "length", "load")
+           if not _finite(*(getattr(sen, name) if isinstance(getattr(sen, name), tuple) else (getattr(sen, name),)))]
+    return ("non-finite contact force (load)" if bad == ["load"] else f"non-finite state ({', '.join(bad)})")
+
+
 def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
     """Run one episode headless. ``stop()`` returning True ends it early (Ctrl-C handling)."""
     dt = cfg.physics.timestep
@@ -78,11 +85,13 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
                 params = control_params(cfg, cfg.speed_at(t))
             sen = body.sense()
             if not _finite(sen.x, sen.z, sen.pitch, sen.vx, *sen.hip, *sen.length, *sen.load):
-                status, reason = "diverged", "non-finite state or contact force"
+                status, reason = "diverged", _nonfinite(sen)
                 break
             if sen.z < term.min_height or abs(sen.pitch) > term.max_pitch:
                 status = "fell"
-                reason = f"torso height {sen.z:.3f} m" if sen.z < term.min_height else f"pitch {sen.pitch:.3f} rad"
+                reason = (f"torso height {sen.z:.4g} m < termination.min_height {term.min_height:.4g} m"
+                          if sen.z < term.min_height else
+                          f"|pitch| {abs(sen.pitch):.4g} rad > termination.max_pitch {term.max_pitch:.4g} rad")
                 break
             state, cmd = control_step(state, sen, params, dt)
             if step % every == 0:
