@@ -1,9 +1,7 @@
-# A 2 s episode for smoke tests.
+# A 2 s episode of the full model, for smoke tests.
+base: model.yaml
 name: smoke
 speed: 1.1
 duration: 2
-seed: 0
 analysis:
   warmup: 0.5
-model:
-  urdf: ../urdf/quadruped/quadruped.urdf

@@ -501,7 +501,30 @@ def config_from_dict(data: dict, source: str = "<config>", base_dir: Path | None
     return cfg
 
 
-def load_config(path: str | Path, overrides: list[str] | None = None) -> EpisodeConfig:
-    """Load, override and validate an episode config file. Raises ConfigError."""
+def load_raw(path: str | Path, _seen: tuple = ()) -> tuple[dict, yaml.Node | None]:
+    """A config file's mapping with its ``base:`` chain laid under it and relative paths made absolute.
+
+    ``base: other.yaml`` (relative to this file) lets a config state only what differs from
+    another, e.g. ``trot.yaml`` is ``model.yaml`` with ``feedback.k2: 0``.
+    """
+    path = Path(path).resolve()
+    if path in _seen:
+        raise ConfigError(f"{path}: key 'base': circular base chain {[str(p) for p in _seen]}")
     data, root = read_yaml(path)
+    model = data.get("model")
+    urdf = model.get("urdf") if isinstance(model, dict) else None
+    if isinstance(urdf, str) and not Path(urdf).is_absolute():
+        data["model"] = {**model, "urdf": str((path.parent / urdf).resolve())}
+    base = data.pop("base", None)
+    if base is None:
+        return data, root
+    if not isinstance(base, str):
+        raise ConfigError(f"{path}:{_line_of(root, ('base',))}: key 'base': expected a path to a YAML file")
+    parent, _ = load_raw(path.parent / base, _seen + (path,))
+    return _merge(parent, data), root
+
+
+def load_config(path: str | Path, overrides: list[str] | None = None) -> EpisodeConfig:
+    """Load (following ``base:``), override and validate an episode config file. Raises ConfigError."""
+    data, root = load_raw(path)
     return config_from_dict(data, str(path), Path(path).resolve().parent, overrides, root)

@@ -36,7 +36,7 @@ class Geometry:
     hip_x: float = 0.15          # hips at +-hip_x from the torso centre of mass
     hip_z: float = 0.0
     com_x: float = 0.0           # torso centre of mass ahead of the geometric centre
-    upper_length: float = 0.03   # hip to knee slider origin
+    upper_length: float = 0.04   # hip to knee slider origin
     lower_length: float = 0.02   # knee slider to foot centre at zero slide
     knee_travel: float = 0.25    # slider range [0, knee_travel]
     foot_radius: float = 0.01

@@ -35,8 +35,8 @@
     <dynamics damping="0" friction="0"/>
   </joint>
   <link name="LF_upper">
-    <inertial><origin xyz="0 0 -0.015"/><mass value="0.5"/><inertia ixx="5e-05" iyy="5e-05" izz="2.5e-05" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><origin xyz="0 0 -0.015"/><geometry><cylinder radius="0.012" length="0.03"/></geometry></visual>
+    <inertial><origin xyz="0 0 -0.02"/><mass value="0.5"/><inertia ixx="7.91667e-05" iyy="7.91667e-05" izz="2.5e-05" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0 0 -0.02"/><geometry><cylinder radius="0.012" length="0.04"/></geometry></visual>
   </link>
   <link name="LF_lower">
     <inertial><origin xyz="0 0 -0.01"/><mass value="0.2"/><inertia ixx="4.66667e-05" iyy="4.66667e-05" izz="1e-05" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -56,7 +56,7 @@
   </joint>
   <joint name="LF_knee" type="prismatic">
     <parent link="LF_upper"/><child link="LF_lower"/>
-    <origin xyz="0 0 -0.03" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.04" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
     <limit lower="0" upper="0.25" effort="1000" velocity="100"/>
     <dynamics damping="0" friction="0"/>
@@ -67,8 +67,8 @@
     <dynamics damping="0" friction="0"/>
   </joint>
   <link name="RF_upper">
-    <inertial><origin xyz="0 0 -0.015"/><mass value="0.5"/><inertia ixx="5e-05" iyy="5e-05" izz="2.5e-05" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><origin xyz="0 0 -0.015"/><geometry><cylinder radius="0.012" length="0.03"/></geometry></visual>
+    <inertial><origin xyz="0 0 -0.02"/><mass value="0.5"/><inertia ixx="7.91667e-05" iyy="7.91667e-05" izz="2.5e-05" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0 0 -0.02"/><geometry><cylinder radius="0.012" length="0.04"/></geometry></visual>
   </link>
   <link name="RF_lower">
     <inertial><origin xyz="0 0 -0.01"/><mass value="0.2"/><inertia ixx="4.66667e-05" iyy="4.66667e-05" izz="1e-05" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -88,7 +88,7 @@
   </joint>
   <joint name="RF_knee" type="prismatic">
     <parent link="RF_upper"/><child link="RF_lower"/>
-    <origin xyz="0 0 -0.03" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.04" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
     <limit lower="0" upper="0.25" effort="1000" velocity="100"/>
     <dynamics damping="0" friction="0"/>
@@ -99,8 +99,8 @@
     <dynamics damping="0" friction="0"/>
   </joint>
   <link name="LH_upper">
-    <inertial><origin xyz="0 0 -0.015"/><mass value="0.5"/><inertia ixx="5e-05" iyy="5e-05" izz="2.5e-05" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><origin xyz="0 0 -0.015"/><geometry><cylinder radius="0.012" length="0.03"/></geometry></visual>
+    <inertial><origin xyz="0 0 -0.02"/><mass value="0.5"/><inertia ixx="7.91667e-05" iyy="7.91667e-05" izz="2.5e-05" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0 0 -0.02"/><geometry><cylinder radius="0.012" length="0.04"/></geometry></visual>
   </link>
   <link name="LH_lower">
     <inertial><origin xyz="0 0 -0.01"/><mass value="0.2"/><inertia ixx="4.66667e-05" iyy="4.66667e-05" izz="1e-05" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -120,7 +120,7 @@
   </joint>
   <joint name="LH_knee" type="prismatic">
     <parent link="LH_upper"/><child link="LH_lower"/>
-    <origin xyz="0 0 -0.03" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.04" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
     <limit lower="0" upper="0.25" effort="1000" velocity="100"/>
     <dynamics damping="0" friction="0"/>
@@ -131,8 +131,8 @@
     <dynamics damping="0" friction="0"/>
   </joint>
   <link name="RH_upper">
-    <inertial><origin xyz="0 0 -0.015"/><mass value="0.5"/><inertia ixx="5e-05" iyy="5e-05" izz="2.5e-05" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><origin xyz="0 0 -0.015"/><geometry><cylinder radius="0.012" length="0.03"/></geometry></visual>
+    <inertial><origin xyz="0 0 -0.02"/><mass value="0.5"/><inertia ixx="7.91667e-05" iyy="7.91667e-05" izz="2.5e-05" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="0 0 -0.02"/><geometry><cylinder radius="0.012" length="0.04"/></geometry></visual>
   </link>
   <link name="RH_lower">
     <inertial><origin xyz="0 0 -0.01"/><mass value="0.2"/><inertia ixx="4.66667e-05" iyy="4.66667e-05" izz="1e-05" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -152,7 +152,7 @@
   </joint>
   <joint name="RH_knee" type="prismatic">
     <parent link="RH_upper"/><child link="RH_lower"/>
-    <origin xyz="0 0 -0.03" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.04" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
     <limit lower="0" upper="0.25" effort="1000" velocity="100"/>
     <dynamics damping="0" friction="0"/>

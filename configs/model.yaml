@@ -1,0 +1,74 @@
+# The gaitsim quadruped model: one fixed parameter set for every speed and every gait.
+# Only the speed parameters (speed_map) change with the target speed, identically for all
+# legs; k2 is one value for all speeds. Other configs state only what differs (base: model.yaml).
+# Values marked [supp?] are the recovered Supplementary values (shared/reference/model-notes.md);
+# everything else is our choice, explained in docs/modelling-choices.md.
+name: model
+speed: 1.1                 # m/s, selects the speed parameters (not a commanded velocity)
+duration: 20               # s
+seed: 0                    # sets the initial CPG state
+model:
+  urdf: ../urdf/quadruped/quadruped.urdf
+cpg:                       # Matsuoka half-centres [supp?]
+  tr: 0.0473
+  ta: 0.6
+  s: 1.71
+  beta: 3.0
+  a: -0.3
+  b: -0.8
+  c: -2.0
+  init_noise: 0.5
+feedback:
+  k1: 3.0                  # [supp?] hip-angle feedback
+  k2: 0.08                 # [supp?] leg-loading feedback, 1/N
+  theta0: -0.262           # [supp?]
+  hip_reference: torso
+  load_filter_tau: 0.0     # raw contact normal force, as the paper's tactile sensor
+pd:
+  swing:                   # hip gains/targets [supp?]; lengths = 60 mm fixed leg + [supp?] slider
+    hip_target: 1.312
+    hip_kp: 7.6
+    hip_kd: 1.0
+    length_target: 0.117
+    length_kp: 1860
+    length_kd: 40
+  stance:
+    hip_target: -0.438
+    hip_kp: 8.13
+    hip_kd: 1.0
+    length_target: 0.190
+    length_kp: 1970
+    length_kd: 40
+# Speed parameters: stance hip target and gain set the speed (our calibration: each point's
+# `speed` is the mean speed measured with k2 = 0, see docs/reproduction.md); the other five
+# keep the recovered values at every speed.
+speed_map:
+  - {speed: 0.25, s: 1.71, tr: 0.0473, stance_hip_target: -0.30, stance_hip_kp: 4.0,  stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 0.48, s: 1.71, tr: 0.0473, stance_hip_target: -0.45, stance_hip_kp: 5.5,  stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 0.77, s: 1.71, tr: 0.0473, stance_hip_target: -0.60, stance_hip_kp: 7.5,  stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 1.14, s: 1.71, tr: 0.0473, stance_hip_target: -0.75, stance_hip_kp: 9.0,  stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 1.56, s: 1.71, tr: 0.0473, stance_hip_target: -0.90, stance_hip_kp: 11.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 1.96, s: 1.71, tr: 0.0473, stance_hip_target: -1.00, stance_hip_kp: 13.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 2.27, s: 1.71, tr: 0.0473, stance_hip_target: -1.05, stance_hip_kp: 15.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 2.58, s: 1.71, tr: 0.0473, stance_hip_target: -1.10, stance_hip_kp: 17.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 2.89, s: 1.71, tr: 0.0473, stance_hip_target: -1.15, stance_hip_kp: 19.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+physics:
+  timestep: 0.001
+  solver_iterations: 50
+  gravity: 9.81
+  ground_friction: 1.0
+  foot_friction: 1.0
+  record_rate: 500
+initial:
+  vx: 0.0
+  pitch: 0.0
+  hip: 0.0
+termination:
+  min_height: 0.03
+  max_pitch: 0.8
+analysis:
+  warmup: 5.0
+  level_threshold: 0.05
+  tilt_threshold: 0.001
+  late_stance: 0.25
+  steady_strides: 10

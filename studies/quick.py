@@ -1,0 +1,43 @@
+"""Tuning helper: run a list of override sets in parallel and print summary rows.
+
+    python studies/quick.py 'speed=1.1 feedback.k2=0' 'pd.stance.hip_target=-0.6'
+"""
+from __future__ import annotations
+
+import sys
+from multiprocessing import get_context
+
+import pandas as pd
+
+BASE = ["duration=15", "analysis.warmup=5"]
+MODEL = "configs/model.yaml"
+COLS = ["ov", "status", "speed", "stride_period", "duty_factor", "flight_fraction", "lag1", "lag2",
+        "lag_fore", "gait", "steady", "pitch_mean", "pitch_amplitude", "leg_body_ratio", "tilt_pair1", "tilt_pair2",
+        "gait_counts"]
+
+
+def one(ov: str) -> dict:
+    from gaitsim.analysis import summarize
+    from gaitsim.config import config_from_dict, load_config
+    from gaitsim.episode import run_episode
+    parts = ov.split()
+    cfgfile = None
+    if parts and parts[0].endswith(".yaml"):
+        cfgfile, parts = parts[0], parts[1:]
+    cfg = load_config(cfgfile or MODEL, BASE + parts)
+    r = run_episode(cfg)
+    row = summarize(r.traces, r.attrs())
+    row["ov"] = ov
+    return row
+
+
+def run_all(ovs: list[str]) -> pd.DataFrame:
+    with get_context("spawn").Pool(2) as pool:
+        rows = pool.map(one, ovs)
+    return pd.DataFrame(rows)
+
+
+if __name__ == "__main__":
+    df = run_all(sys.argv[1:])
+    pd.set_option("display.width", 250, "display.max_columns", 40, "display.max_colwidth", 70)
+    print(df[[c for c in COLS if c in df]].to_string(float_format=lambda v: f"{v:.3f}"))
