@@ -5,7 +5,12 @@ PyBullet rule of thumb; a sweep runs one per worker process).
 """
 from __future__ import annotations
 
+import ctypes
 import math
+import os
+import re
+import sys
+import tempfile
 from pathlib import Path
 
 from gaitsim._quiet import pybullet as pb
@@ -17,6 +22,59 @@ from gaitsim.controller import Sensors
 BASE_JOINTS = ("base_x", "base_z", "base_pitch")
 REQUIRED_JOINTS = BASE_JOINTS + tuple(f"{leg}_{j}" for leg in LEGS for j in ("hip", "knee"))
 EXPECTED_MASS = 7.0  # kg, the paper's total
+
+
+JOINT_TYPE_NAMES = {pb.JOINT_REVOLUTE: "revolute", pb.JOINT_PRISMATIC: "prismatic", pb.JOINT_SPHERICAL: "spherical",
+                    pb.JOINT_PLANAR: "planar", pb.JOINT_FIXED: "fixed"}
+
+
+def _required_type(joint: str) -> int:
+    return pb.JOINT_REVOLUTE if joint == "base_pitch" or joint.endswith("_hip") else pb.JOINT_PRISMATIC
+
+
+class _captured_output:
+    """Collect what the C library prints on stdout/stderr (Bullet's URDF parser does) into ``.text``."""
+
+    def __enter__(self):
+        self.text = ""
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            self._file = tempfile.TemporaryFile()
+            self._saved = [os.dup(1), os.dup(2)]
+        except (AttributeError, OSError, ValueError):  # no real file descriptors: do not capture
+            self._saved = None
+            return self
+        os.dup2(self._file.fileno(), 1)
+        os.dup2(self._file.fileno(), 2)
+        return self
+
+    def __exit__(self, *exc):
+        if self._saved is None:
+            return False
+        try:
+            ctypes.CDLL(None).fflush(None)
+        except (OSError, AttributeError):  # pragma: no cover - no libc (not Linux/macOS)
+            pass
+        os.dup2(self._saved[0], 1)
+        os.dup2(self._saved[1], 2)
+        for fd in self._saved:
+            os.close(fd)
+        self._file.seek(0)
+        self.text = self._file.read().decode(errors="replace")
+        self._file.close()
+        return False
+
+
+def _urdf_problem(log: str) -> str:
+    """': not valid XML (XML_ERROR_PARSING at line 1)' etc. from Bullet's parser messages."""
+    m = re.search(r"Error=(XML_\w+).*?Line number=(\d+)", log)
+    if m:
+        return f":{m.group(2)}: not valid XML ({m.group(1)}), cannot load it as a URDF"
+    for hint in ("expected a robot element", "No links found in URDF file"):
+        if hint in log:
+            return f": not a usable URDF ({hint})"
+    return ": cannot be loaded as a URDF (empty or not URDF)"
 
 
 class Body:
@@ -34,27 +92,45 @@ class Body:
         plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
         self.ground = pb.createMultiBody(0, plane, physicsClientId=c)
         pb.changeDynamics(self.ground, -1, lateralFriction=ph.ground_friction, physicsClientId=c)
-        self.robot = self._load(cfg.urdf_path())
-        self._index_joints()
-        self._set_dynamics()
+        try:
+            self.robot = self._load(cfg.urdf_path())
+            self._index_joints()
+            self._set_dynamics()
+        except BaseException:  # a bad URDF: do not leak the physics client
+            self.close()
+            raise
 
     # -- setup -----------------------------------------------------------------------------
     def _load(self, path: Path) -> int:
-        if not path.exists():
-            raise ConfigError(f"model.urdf: file {path} does not exist")
-        try:
-            return pb.loadURDF(str(path), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE,
-                               physicsClientId=self.client)
-        except pb.error as exc:
-            raise ConfigError(f"model.urdf: {path} could not be loaded as a URDF ({exc})") from None
+        if not path.is_file():
+            what = "is a folder, expected a URDF file" if path.is_dir() else "does not exist"
+            raise ConfigError(f"model.urdf: {path} {what}")
+        if path.stat().st_size == 0:
+            raise ConfigError(f"model.urdf: {path} is empty, expected a URDF file")
+        with _captured_output() as log:
+            try:
+                robot = pb.loadURDF(str(path), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE,
+                                    physicsClientId=self.client)
+            except pb.error:
+                robot = None
+        if robot is None:
+            raise ConfigError(f"model.urdf: {path}{_urdf_problem(log.text)}")
+        return robot
 
     def _index_joints(self) -> None:
         c, r = self.client, self.robot
         names = {pb.getJointInfo(r, j, physicsClientId=c)[1].decode(): j
                  for j in range(pb.getNumJoints(r, physicsClientId=c))}
+        path = self.cfg.urdf_path()
         missing = [n for n in REQUIRED_JOINTS if n not in names]
         if missing:
-            raise ConfigError(f"model.urdf: joints {missing} missing; the controller needs {list(REQUIRED_JOINTS)}")
+            raise ConfigError(f"model.urdf: {path}: joints {missing} missing; "
+                              f"the controller needs {list(REQUIRED_JOINTS)}")
+        wrong = [f"{n} is {JOINT_TYPE_NAMES.get(t, t)}" for n in REQUIRED_JOINTS
+                 if (t := pb.getJointInfo(r, names[n], physicsClientId=c)[2]) != _required_type(n)]
+        if wrong:
+            raise ConfigError(f"model.urdf: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
+                              "prismatic base_x, base_z and knees, revolute base_pitch and hips")
         self.joint = names
         self.base = [names[n] for n in BASE_JOINTS]
         self.hips = [names[f"{leg}_hip"] for leg in LEGS]
@@ -64,9 +140,15 @@ class Body:
         self.feet = [names.get(f"{leg}_ankle", names[f"{leg}_knee"]) for leg in LEGS]
         self.foot_leg = {link: i for i, link in enumerate(self.feet)}
         self.torso = names["base_pitch"]
+        dummies = {self.joint["base_x"], self.joint["base_z"]}
+        for j in range(pb.getNumJoints(r, physicsClientId=c)):
+            m = pb.getDynamicsInfo(r, j, physicsClientId=c)[0]
+            if j not in dummies and not m > 0:
+                link = pb.getJointInfo(r, j, physicsClientId=c)[12].decode()
+                raise ConfigError(f"model.urdf: {path}: link '{link}' has mass {m:g} kg, expected > 0")
         mass = self.total_mass()
         if abs(mass - EXPECTED_MASS) > 0.01:
-            raise ConfigError(f"model.urdf: total mass {mass:.4f} kg, expected {EXPECTED_MASS} kg (paper)")
+            raise ConfigError(f"model.urdf: {path}: total mass {mass:.4f} kg, expected {EXPECTED_MASS} kg (paper)")
         # Knee slider position 0 is this hip-to-foot-centre length (the URDF's upper+lower).
         hip_state = pb.getLinkState(r, self.hips[0], computeForwardKinematics=1, physicsClientId=c)
         foot_state = pb.getLinkState(r, self.feet[0], computeForwardKinematics=1, physicsClientId=c)
