@@ -1,12 +1,20 @@
-"""`gaitsim run CONFIG`: one episode to one HDF5 file, with a short summary."""
+"""`gaitsim run CONFIG`: one episode to one HDF5 file, with a short summary.
+
+Exit codes (docs/errors.md): 0 a result was written (status ok or fell), 1 the physics diverged
+(file written) or the file could not be written, 2 bad input (nothing run, nothing written),
+130 Ctrl-C (nothing written).
+"""
 from __future__ import annotations
 
+import os
+import signal
+import tempfile
 from pathlib import Path
 from typing import List, Optional
 
 import typer
 
-from gaitsim_cli.common import EXIT_FAILED, fail
+from gaitsim_cli.common import EXIT_FAILED, EXIT_INTERRUPTED, fail
 
 
 def run(
@@ -25,28 +33,60 @@ def run(
     except ConfigError as exc:
         fail(str(exc))
     out = out or Path("results") / f"{config.stem}.h5"
-    if out.exists() and not force:
-        fail(f"{out} exists; use --force to overwrite it")
+    _check_output(out, force, config.stem)
+
+    stop = {"requested": False}
+
+    def on_sigint(signum, frame):
+        if stop["requested"]:  # a second Ctrl-C: abort at once
+            raise KeyboardInterrupt
+        stop["requested"] = True
+
+    typer.echo(f"running {cfg.name}: {cfg.duration:g} s simulated -> {out} (Ctrl-C stops, writes nothing)", err=True)
     try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        fail(f"cannot create output folder {out.parent}: {exc.strerror}")
-    interrupted = {"flag": False}
+        previous = signal.signal(signal.SIGINT, on_sigint)
+    except ValueError:  # not the main thread (an embedding caller): Ctrl-C stays theirs
+        previous = None
     try:
-        result = run_episode(cfg)
-    except ConfigError as exc:
-        fail(str(exc))
-    except KeyboardInterrupt:
-        interrupted["flag"] = True
-        fail("interrupted: no file written", EXIT_FAILED)
-    try:
-        result.save(out)
-    except OSError as exc:
-        fail(f"cannot write {out}: {exc}", EXIT_FAILED)
+        try:
+            result = run_episode(cfg, stop=lambda: stop["requested"])
+        except ConfigError as exc:  # the URDF: missing, unparsable, wrong masses or joints
+            fail(str(exc))
+        except KeyboardInterrupt:
+            fail("interrupted: no file written", EXIT_INTERRUPTED)
+        if stop["requested"] or result.status == "interrupted":
+            fail(f"interrupted at t={result.end_time:.2f} s: no file written", EXIT_INTERRUPTED)
+        if out.exists() and not force:
+            fail(f"{out} appeared while the episode ran; not overwritten (use --force)", EXIT_FAILED)
+        try:
+            result.save(out)  # atomic: a complete file or none (a Ctrl-C now waits the few ms it takes)
+        except OSError as exc:
+            fail(f"{exc}; no file written", EXIT_FAILED)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
     row = summarize(result.traces, result.attrs())
     _print_summary(row, out, result)
     if result.status == "diverged":
         raise typer.Exit(EXIT_FAILED)
+
+
+def _check_output(out: Path, force: bool, stem: str) -> None:
+    """Refuse, before running, an --out that exists (without --force) or cannot be written."""
+    if out.is_dir():
+        fail(f"--out {out}: is a folder, expected a file name such as {out / (stem + '.h5')}")
+    if out.exists() and not force:
+        fail(f"{out} exists; use --force to overwrite it")
+    blocker = next((p for p in [out.parent, *out.parent.parents] if p.exists()), None)
+    if blocker is not None and not blocker.is_dir():
+        fail(f"--out {out}: cannot create folder {out.parent}: {blocker} is a file")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".probe", dir=out.parent)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        fail(f"--out {out}: folder {out.parent} is not writable ({exc.strerror or exc})")
 
 
 def _print_summary(row: dict, out: Path, result) -> None:
@@ -55,7 +95,14 @@ def _print_summary(row: dict, out: Path, result) -> None:
         return "-" if v is None else (fmt.format(v) if isinstance(v, float) else str(v))
 
     duty = " ".join(f"{leg}={f('duty_' + leg, '{:.2f}')}" for leg in ("LF", "RF", "LH", "RH"))
-    typer.echo(f"status        {result.status} at t={result.end_time:.2f} s {result.reason}".rstrip())
+    status = f"{result.status} at t={result.end_time:.2f} s"
+    if result.status == "fell":
+        status += f": {result.reason} (episode stopped; the file holds the traces up to the fall)"
+    elif result.status == "diverged":
+        status += f": {result.reason}; file written, exit code 1"
+    elif result.reason:
+        status += f" {result.reason}"
+    typer.echo(f"status        {status}")
     typer.echo(f"speed         {f('speed')} m/s (target {f('speed_target')})")
     typer.echo(f"stride        {f('stride_period')} s  ({f('stride_frequency')} Hz, {f('strides', '{}')} strides)")
     typer.echo(f"duty factor   {duty}  flight {f('flight_fraction', '{:.2f}')}")
