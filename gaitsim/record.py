@@ -142,6 +142,11 @@ def read_episode(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:
     missing = [k for k in TRACES if k not in traces]
     if missing:
         raise EpisodeFileError(f"{path}: missing datasets {missing}")
+    n = np.shape(traces["time"])[0] if np.ndim(traces["time"]) == 1 else -1
+    bad = [k for k, (per_leg, _, _, _) in TRACES.items()
+           if np.shape(traces[k]) != ((n, len(LEGS)) if per_leg else (n,))]
+    if n < 0 or bad:
+        raise EpisodeFileError(f"{path}: datasets {bad or ['time']} do not have the documented shape")
     for k in ("physics", "versions"):
         if k in attrs:
             try:
