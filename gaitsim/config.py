@@ -317,8 +317,23 @@ SPEED_EXPECTED = "expected a number (m/s) or a mapping {start, end, accel}"
 MAX_LINES = 6
 
 
+def _has_path(node: yaml.Node | None, path: tuple) -> bool:
+    """Whether the whole ``path`` (mapping keys / sequence indices) is in this YAML tree."""
+    for part in path:
+        if isinstance(node, yaml.MappingNode):
+            node = next((v for k, v in node.value if k.value == str(part)), None)
+            if node is None:
+                return False
+        elif isinstance(node, yaml.SequenceNode) and isinstance(part, int) and part < len(node.value):
+            node = node.value[part]
+        else:
+            return False
+    return True
+
+
 def _format_validation(err: ValidationError, source: str, root: yaml.Node | None,
-                       overrides: dict[str, str] | None = None) -> str:
+                       overrides: dict[str, str] | None = None,
+                       bases: list[tuple[str, yaml.Node | None]] | None = None) -> str:
     """One line per problem: ``where: key 'a.b': expected ..., got ...`` (where = file:line or --set)."""
     overrides = overrides or {}
     errors = []
@@ -347,6 +362,10 @@ def _format_validation(err: ValidationError, source: str, root: yaml.Node | None
         for o, text in overrides.items():
             if key and (key == o or key.startswith(o + ".") or o.startswith(key + ".")):
                 return f"--set {text!r}"
+        if not _has_path(root, loc):  # a value inherited through base: report it in its own file
+            for base_source, base_root in bases or []:
+                if loc and _has_path(base_root, loc):
+                    return f"{base_source}:{_line_of(base_root, loc)}"
         line = _line_of(root, loc)
         return f"{source}:{line}" if line else source
 
@@ -472,10 +491,12 @@ def _merge(defaults: dict, data: dict) -> dict:
 
 
 def config_from_dict(data: dict, source: str = "<config>", base_dir: Path | None = None,
-                     overrides: list[str] | None = None, root: yaml.Node | None = None) -> EpisodeConfig:
+                     overrides: list[str] | None = None, root: yaml.Node | None = None,
+                     bases: list[tuple[str, yaml.Node | None]] | None = None) -> EpisodeConfig:
     """Validate a mapping (plus ``KEY=VALUE`` overrides) into a resolved EpisodeConfig.
 
-    ``data`` is not modified (overrides go into a deep copy).
+    ``data`` is not modified (overrides go into a deep copy). ``bases``: (file, node tree) of the
+    ``base:`` files under ``source``, so that a bad value that came from one is reported there.
     """
     data = _merge(EpisodeConfig().model_dump(mode="json"), copy.deepcopy(data))
     overridden: dict[str, str] = {}
@@ -489,7 +510,7 @@ def config_from_dict(data: dict, source: str = "<config>", base_dir: Path | None
     try:
         cfg = EpisodeConfig.model_validate(data)
     except ValidationError as err:
-        raise ConfigError(_format_validation(err, source, root, overridden)) from None
+        raise ConfigError(_format_validation(err, source, root, overridden, bases)) from None
     if cfg.model.urdf and base_dir is not None and not Path(cfg.model.urdf).is_absolute():
         cfg.model.urdf = str((base_dir / cfg.model.urdf).resolve())
     if cfg.model.urdf and not Path(cfg.model.urdf).is_file():
@@ -501,7 +522,7 @@ def config_from_dict(data: dict, source: str = "<config>", base_dir: Path | None
     return cfg
 
 
-def load_raw(path: str | Path, _seen: tuple = ()) -> tuple[dict, yaml.Node | None]:
+def load_raw(path: str | Path, _seen: tuple = (), _chain: list | None = None) -> tuple[dict, yaml.Node | None]:
     """A config file's mapping with its ``base:`` chain laid under it and relative paths made absolute.
 
     ``base: other.yaml`` (relative to this file) lets a config state only what differs from
@@ -511,6 +532,8 @@ def load_raw(path: str | Path, _seen: tuple = ()) -> tuple[dict, yaml.Node | Non
     if path in _seen:
         raise ConfigError(f"{path}: key 'base': circular base chain {[str(p) for p in _seen]}")
     data, root = read_yaml(path)
+    if _chain is not None:  # (file, node tree) of each file in the chain, for error lines
+        _chain.append((str(path), root))
     model = data.get("model")
     urdf = model.get("urdf") if isinstance(model, dict) else None
     if isinstance(urdf, str) and not Path(urdf).is_absolute():
@@ -520,11 +543,15 @@ def load_raw(path: str | Path, _seen: tuple = ()) -> tuple[dict, yaml.Node | Non
         return data, root
     if not isinstance(base, str):
         raise ConfigError(f"{path}:{_line_of(root, ('base',))}: key 'base': expected a path to a YAML file")
-    parent, _ = load_raw(path.parent / base, _seen + (path,))
+    if not (path.parent / base).is_file():
+        raise ConfigError(f"{path}:{_line_of(root, ('base',))}: key 'base': {(path.parent / base).resolve()} "
+                          "does not exist" + (" or is a folder" if (path.parent / base).exists() else ""))
+    parent, _ = load_raw(path.parent / base, _seen + (path,), _chain)
     return _merge(parent, data), root
 
 
 def load_config(path: str | Path, overrides: list[str] | None = None) -> EpisodeConfig:
     """Load (following ``base:``), override and validate an episode config file. Raises ConfigError."""
-    data, root = load_raw(path)
-    return config_from_dict(data, str(path), Path(path).resolve().parent, overrides, root)
+    chain: list = []
+    data, root = load_raw(path, _chain=chain)
+    return config_from_dict(data, str(path), Path(path).resolve().parent, overrides, root, bases=chain[1:])
