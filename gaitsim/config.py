@@ -528,10 +528,10 @@ def load_raw(path: str | Path, _seen: tuple = (), _chain: list | None = None) ->
     ``base: other.yaml`` (relative to this file) lets a config state only what differs from
     another, e.g. ``trot.yaml`` is ``model.yaml`` with ``feedback.k2: 0``.
     """
-    path = Path(path).resolve()
+    given, path = Path(path), Path(path).resolve()
     if path in _seen:
         raise ConfigError(f"{path}: key 'base': circular base chain {[str(p) for p in _seen]}")
-    data, root = read_yaml(path)
+    data, root = read_yaml(given if not _seen else path)  # messages name the file as the user typed it
     if _chain is not None:  # (file, node tree) of each file in the chain, for error lines
         _chain.append((str(path), root))
     model = data.get("model")
