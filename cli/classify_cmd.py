@@ -1,4 +1,8 @@
-"""`gaitsim classify FILE_OR_DIR...`: gaits, lags and tilts from recorded episodes."""
+"""`gaitsim classify FILE_OR_DIR...`: gaits, lags and tilts from recorded episodes.
+
+A folder with a manifest.csv (a sweep's output) is read through its manifest: the table
+lists each episode with its swept values, and episodes.csv and tilt_table.md are written there.
+"""
 from __future__ import annotations
 
 import json
@@ -30,15 +34,30 @@ def classify(
 
     if fmt not in ("table", "csv", "json"):
         fail(f"--format {fmt!r}: expected table, csv or json")
-    files = []
+    files, sweeps = [], []
     for p in paths:
-        if p.is_dir():
+        if p.is_dir() and (p / "manifest.csv").exists():
+            sweeps.append(p)   # a sweep folder: its manifest names the episodes
+        elif p.is_dir():
             files += sorted(p.rglob("*.h5"))
         elif p.exists():
             files.append(p)
         else:
             fail(f"{p}: no such file or folder")
-    rows, skipped = [], 0
+    sweep_rows, swept_keys, skipped = [], [], 0
+    for p in sweeps:
+        if timeline:
+            from gaitsim.sweep import read_manifest
+            m = read_manifest(p)
+            files += [p / f for f in m["file"] if isinstance(f, str) and f]
+            continue
+        d, problems, keys = _classify_sweep(p, warmup)
+        for msg in problems:
+            warn(f"skipped {msg}")
+        skipped += len(problems)
+        sweep_rows.append(d)
+        swept_keys += [k for k in keys if k not in swept_keys]
+    rows = []
     for path in files:
         try:
             if timeline:
@@ -59,18 +78,48 @@ def classify(
             warn(f"skipped {exc}")
             skipped += 1
     df = pd.DataFrame(rows)
+    if sweep_rows:
+        df = pd.concat([d for d in sweep_rows + [df] if not d.empty], ignore_index=True) if any(
+            not d.empty for d in sweep_rows + [df]) else df
     if fmt == "csv":
         typer.echo(df.to_csv(index=False), nl=False)
     elif fmt == "json":
         typer.echo(json.dumps(json.loads(df.to_json(orient="records")), indent=1))
     elif not df.empty:
-        cols = [c for c in (df.columns if timeline else COLUMNS) if c in df.columns]
+        if timeline:
+            cols = list(df.columns)
+        else:
+            lead = ["episode"] + swept_keys if sweep_rows else []
+            rest = [f"measured_{c}" if f"measured_{c}" in df.columns else c for c in COLUMNS if c not in lead]
+            cols = [c for c in dict.fromkeys(lead + rest) if c in df.columns]
         typer.echo(df[cols].to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     if table_out is not None and not timeline and not df.empty:
-        table_out.write_text(tilt_table_markdown(df))
+        table_out.write_text(tilt_table_markdown(_steady_filled(df)))
         typer.echo(f"wrote {table_out}")
+    n_files = len(files) + sum(len(d) for d in sweep_rows)
     if skipped:
-        warn(f"{skipped} of {len(files)} files skipped")
+        warn(f"{skipped} of {n_files} files skipped")
         raise typer.Exit(EXIT_FAILED)
-    if not files:
+    if not n_files:
         fail("no episode files found")
+
+
+def _steady_filled(df):
+    """Rows without figures (failed episodes) count as not steady in the 3x3 table."""
+    d = df.copy()
+    if "steady" in d.columns:
+        d["steady"] = d["steady"].map(lambda v: isinstance(v, (bool, int)) and bool(v) or str(v) == "True")
+    return d
+
+
+def _classify_sweep(folder: Path, warmup: Optional[float]):
+    """A sweep folder: classify its manifest's episodes; write episodes.csv and tilt_table.md there."""
+    from gaitsim.analysis.table import tilt_table_markdown
+    from gaitsim.sweep import _atomic_write_text, _read_meta, classify_sweep
+
+    df, problems = classify_sweep(folder, warmup)
+    keys = [k for k in (_read_meta(folder).get("swept_keys") or []) if k in df.columns]
+    _atomic_write_text(folder / "episodes.csv", df.to_csv(index=False))
+    _atomic_write_text(folder / "tilt_table.md", tilt_table_markdown(_steady_filled(df)))
+    typer.echo(f"wrote {folder / 'episodes.csv'} and {folder / 'tilt_table.md'}", err=True)
+    return df, problems, keys
