@@ -590,9 +590,10 @@ def run_one(cfg: EpisodeConfig, path: str | Path | None, stop: Callable[[], bool
         return out
     attrs = result.attrs()
     if path is not None:
+        from gaitsim.record import write_episode
         t0 = time.perf_counter()
         try:
-            result.save(path)
+            write_episode(path, result.traces, attrs)   # = result.save(path), attrs computed once
         except Exception as exc:
             out.update(status="error", reason=f"cannot write {path}: {exc}")
             return out
@@ -641,6 +642,21 @@ def _mp_context():
     return mp.get_context("spawn")
 
 
+@contextlib.contextmanager
+def _importable_main():
+    """Workers re-import ``__main__`` from its file; hide a file that is not there (``python -``)."""
+    main = sys.modules.get("__main__")
+    path = getattr(main, "__file__", None)
+    hide = isinstance(path, str) and not os.path.isfile(path)
+    if hide:
+        del main.__file__
+    try:
+        yield
+    finally:
+        if hide:
+            main.__file__ = path
+
+
 def _run_serial(todo: list[Episode], out: Path, done, **_) -> None:
     for ep in todo:
         done(ep, None, "running")
@@ -671,8 +687,9 @@ def _run_processes(todo: list[Episode], out: Path, done, workers: int, **_) -> N
         done(ep, outcome, "finished")
 
     try:
-        for ep in todo:
-            futures[pool.submit(_process_job, ep.config, str(out / ep.file))] = ep
+        with _importable_main():   # the workers start during the first submits
+            for ep in todo:
+                futures[pool.submit(_process_job, ep.config, str(out / ep.file))] = ep
         done(None, None, "submitted")
         for fut in as_completed(futures):
             handle(fut)

@@ -326,10 +326,10 @@ def test_episode_write_is_atomic(tmp_path, monkeypatch):
     import gaitsim.record
 
     def broken(*a, **k):
-        raise OSError("disk full")
-    monkeypatch.setattr(gaitsim.record.h5py.Group, "create_dataset", broken)
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(gaitsim.record.os, "replace", broken)
     outcome = run_one(cfg, tmp_path / "e.h5")
-    assert outcome["status"] == "error" and "disk full" in outcome["reason"]
+    assert outcome["status"] == "error" and "No space left" in outcome["reason"]
     assert not list(tmp_path.iterdir())
 
 
