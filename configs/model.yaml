@@ -69,6 +69,6 @@ termination:
 analysis:
   warmup: 5.0
   level_threshold: 0.05
-  tilt_threshold: 0.001
-  late_stance: 0.25
+  tilt_threshold: 0.005
+  late_stance: 1.0
   steady_strides: 10

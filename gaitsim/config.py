@@ -153,8 +153,8 @@ class TerminationConfig(_Strict):
 class AnalysisConfig(_Strict):
     warmup: float = Field(5.0, ge=0, description="time discarded before classification, s")
     level_threshold: float = Field(0.05, gt=0, lt=0.5, description="|lag| below this is 'level' (fraction of stride)")
-    tilt_threshold: float = Field(0.0035, gt=0, description="|late-stance pitch| above this is tilted, rad")
-    late_stance: float = Field(0.5, gt=0, le=1, description="latter fraction of a pair's stance used for tilt")
+    tilt_threshold: float = Field(0.005, gt=0, description="|pitch| over a pair's stance above this is tilted, rad")
+    late_stance: float = Field(1.0, gt=0, le=1, description="latter fraction of a pair's common stance used for tilt")
     steady_strides: int = Field(10, ge=1, description="strides of one gait that make it steady")
 
 

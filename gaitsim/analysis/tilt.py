@@ -62,3 +62,28 @@ def late_stance_tilts(traces: dict, late: float, threshold: float, t_from: float
             rows.append((t1, p, dl, tilt_state(p, threshold)))
         out[name] = rows
     return out
+
+
+def stride_tilts(traces: dict, strides_: list, late: float, threshold: float) -> list[tuple]:
+    """Per stride: (tilt pair1, tilt pair2, pitch1, pitch2, load diff1, load diff2).
+
+    Pair 1's tilt is taken from its stance window that ends at its swing onset within the
+    stride (around the RF onset); pair 2's from the window that ends around the LF onset.
+    """
+    rows = late_stance_tilts(traces, late, threshold)
+    ends = {k: np.array([r[0] for r in v]) for k, v in rows.items()}
+    out = []
+    for s in strides_:
+        t_pair1 = s.start + (s.phase[1] if np.isfinite(s.phase[1]) else 0.5) * s.period
+        vals = []
+        for name, t_on in (("pair1", t_pair1), ("pair2", s.start)):
+            e = ends[name]
+            if len(e) == 0:
+                vals.append(None)
+                continue
+            i = int(np.argmin(np.abs(e - t_on)))
+            vals.append(rows[name][i] if abs(e[i] - t_on) < 0.5 * s.period else None)
+        a, b = vals
+        out.append((a[3] if a else "none", b[3] if b else "none", a[1] if a else np.nan, b[1] if b else np.nan,
+                    a[2] if a else np.nan, b[2] if b else np.nan))
+    return out

@@ -1,0 +1,31 @@
+# The paper reproduction (the main job):  gaitsim sweep configs/paper.yaml  -> results/paper/
+# One fixed model (model.yaml); only the speed parameters change with speed; k2 = 0 is the
+# paper's basic model, k2 = 0.07 /N the model with leg-loading feedback (docs/reproduction.md).
+base: model.yaml
+report: paper
+duration: 20
+analysis:
+  warmup: 5
+sweep:
+  # constant speeds: the speed_map's calibration points, both models, six initial CPG states
+  - grid:
+      speed: [0.25, 0.48, 0.77, 1.14, 1.56, 1.96, 2.27, 2.58, 2.89]
+      feedback.k2: [0.0, 0.07]
+      seed: [0, 1, 2, 3, 4, 5]
+  # the initial posture instead of the seed: nose up / nose down at the start, slow speeds
+  - grid:
+      speed: [0.25, 0.35]
+      feedback.k2: [0.0, 0.07]
+      initial.pitch: [-0.08, 0.08]
+  # more initial CPG states at the fast speeds, where left/right leads are chosen
+  - grid:
+      speed: [2.27, 2.58, 2.89]
+      feedback.k2: [0.0, 0.07]
+      seed: [6, 7, 8, 9, 10, 11]
+  # the paper's ramps at +-0.14 m/s^2 (10 s held at the start speed, ~10 s at the end)
+  - set: {duration: 39}
+    grid:
+      feedback.k2: [0.0, 0.07]
+      speed:
+        - {start: 0.25, end: 2.89, accel: 0.14, hold: 10}
+        - {start: 2.89, end: 0.25, accel: 0.14, hold: 10}

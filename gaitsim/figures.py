@@ -1,0 +1,148 @@
+"""Figures from recorded traces and analysis tables (matplotlib, Agg backend).
+
+Angles are shown in degrees here (data stay in radians). Pitch is positive nose-down, as
+in the paper's figures.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from gaitsim.analysis.gaits import GAITS  # noqa: E402
+
+# Paper's footfall row order (Fig. 3): LF, LH, RF, RH; columns of the data are LF, RF, LH, RH.
+ROW_ORDER = (("LF", 0), ("LH", 2), ("RF", 1), ("RH", 3))
+LEG_COLOURS = {"LF": "tab:blue", "LH": "tab:cyan", "RF": "tab:red", "RH": "tab:orange"}
+GAIT_COLOURS = dict(zip(GAITS + ("none",), plt.get_cmap("tab10").colors))
+
+
+def save(fig, path: Path, formats=("png", "svg")) -> list[Path]:
+    out = []
+    for ext in formats:
+        p = path.with_suffix("." + ext)
+        fig.savefig(p, dpi=130, bbox_inches="tight")
+        out.append(p)
+    plt.close(fig)
+    return out
+
+
+def _footfalls(ax, t, contact, t0, t1):
+    sel = (t >= t0) & (t <= t1)
+    for row, (leg, j) in enumerate(ROW_ORDER):
+        c = contact[sel, j]
+        tt = t[sel]
+        edges = np.flatnonzero(np.diff(np.r_[0, c.astype(int), 0]))
+        for a, b in zip(edges[::2], edges[1::2]):
+            ax.broken_barh([(tt[a], tt[min(b, len(tt) - 1)] - tt[a])], (len(ROW_ORDER) - 1 - row - 0.4, 0.8),
+                           color=LEG_COLOURS[leg])
+    flight = ~contact[sel].any(axis=1)
+    if flight.any():
+        ax.fill_between(t[sel], -0.5, len(ROW_ORDER) - 0.5, where=flight, color="0.85", step="mid", lw=0)
+    ax.set_yticks(range(len(ROW_ORDER)), [leg for leg, _ in ROW_ORDER][::-1])
+    ax.set_ylim(-0.5, len(ROW_ORDER) - 0.5)
+    ax.set_ylabel("footfalls")
+
+
+def gait_panel(axes, traces: dict, t0: float, t1: float, title: str):
+    """Paper Fig. 3 style: flexor outputs, footfall bars (grey = flight), body pitch."""
+    t = traces["time"]
+    sel = (t >= t0) & (t <= t1)
+    ax_f, ax_c, ax_p = axes
+    for leg, j in ROW_ORDER:
+        ax_f.plot(t[sel] - t0, traces["cpg/flexor"][sel, j], color=LEG_COLOURS[leg], label=leg, lw=1.2)
+    ax_f.set_ylabel("flexor y_f")
+    ax_f.set_title(title, fontsize=10, loc="left")
+    ax_f.legend(ncol=4, fontsize=7, loc="upper right", frameon=False)
+    _footfalls(ax_c, t - t0, traces["legs/contact"], 0, t1 - t0)
+    ax_p.plot(t[sel] - t0, np.degrees(traces["body/pitch"][sel]), color="k", lw=1.2)
+    ax_p.axhline(0, color="0.6", lw=0.6)
+    ax_p.set_ylabel("pitch [deg]\n(+ nose-down)")
+    ax_p.set_xlabel("time [s]")
+
+
+def gait_gallery(examples: list[tuple[str, dict, float, float]], path: Path) -> list[Path]:
+    """One column per gait: (title, traces, t0, t1)."""
+    n = len(examples)
+    fig, axes = plt.subplots(3, n, figsize=(3.4 * n, 6.2), squeeze=False, sharey="row",
+                             gridspec_kw={"height_ratios": [1, 1, 1]})
+    for k, (title, tr, t0, t1) in enumerate(examples):
+        gait_panel(axes[:, k], tr, t0, t1, title)
+        if k:
+            for ax in axes[:, k]:
+                ax.set_ylabel("")
+    fig.suptitle("Steady gaits with leg-loading feedback (cf. paper Fig. 3)", fontsize=11)
+    fig.tight_layout()
+    return save(fig, path)
+
+
+def ramp_figure(traces: dict, timeline: list[dict], title: str, path: Path) -> list[Path]:
+    """Paper Fig. 2/4 style: speed, footfalls, pitch and the gait of each stride over a ramp."""
+    t = traces["time"]
+    fig, (ax_v, ax_g, ax_c, ax_p) = plt.subplots(4, 1, figsize=(12, 7), sharex=True,
+                                                 gridspec_kw={"height_ratios": [1, 0.5, 1.3, 1]})
+    ax_v.plot(t, traces["body/speed_target"], color="0.5", label="speed-parameter target")
+    if timeline:
+        ax_v.plot([r["time"] for r in timeline], [r["speed"] for r in timeline], ".", ms=3, color="k",
+                  label="measured (per stride)")
+    ax_v.set_ylabel("speed [m/s]")
+    ax_v.legend(fontsize=7, frameon=False)
+    ax_v.set_title(title, fontsize=10, loc="left")
+    seen = []
+    for r in timeline:
+        g = r["gait"]
+        ax_g.axvspan(r["time"], r["time"] + r["period"], color=GAIT_COLOURS.get(g, "0.5"), lw=0)
+        if g not in seen:
+            seen.append(g)
+    ax_g.set_yticks([])
+    ax_g.set_ylabel("gait")
+    handles = [plt.Rectangle((0, 0), 1, 1, color=GAIT_COLOURS.get(g, "0.5")) for g in seen]
+    ax_g.legend(handles, seen, ncol=min(len(seen), 9), fontsize=7, loc="upper center",
+                bbox_to_anchor=(0.5, -0.1), frameon=False)
+    _footfalls(ax_c, t, traces["legs/contact"], t[0], t[-1])
+    ax_p.plot(t, np.degrees(traces["body/pitch"]), color="k", lw=0.6)
+    ax_p.set_ylabel("pitch [deg]")
+    ax_p.set_xlabel("time [s]")
+    fig.tight_layout()
+    return save(fig, path)
+
+
+def gait_vs_speed(df, path: Path) -> list[Path]:
+    """Gait of each constant-speed episode against its measured speed, one panel per k2."""
+    k2s = sorted(df["k2"].unique())
+    fig, axes = plt.subplots(1, len(k2s), figsize=(5.5 * len(k2s), 4), squeeze=False, sharey=True)
+    order = list(GAITS) + ["none"]
+    for ax, k2 in zip(axes[0], k2s):
+        d = df[df["k2"] == k2]
+        for steady, marker in ((True, "o"), (False, "x")):
+            e = d[d["steady"].astype(bool) == steady]
+            y = [order.index(g) if g in order else len(order) - 1 for g in e["gait"]]
+            jitter = np.random.default_rng(0).uniform(-0.15, 0.15, len(y))
+            ax.scatter(e["speed"], np.array(y) + jitter, marker=marker, s=22,
+                       c=[GAIT_COLOURS.get(g, "0.5") for g in e["gait"]],
+                       label="steady" if steady else "not steady (longest run shown)")
+        ax.set_yticks(range(len(order)), order)
+        ax.set_xlabel("measured speed [m/s]")
+        ax.set_title(f"k2 = {k2:g} /N", fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    return save(fig, path)
+
+
+def pitch_amplitude_vs_speed(df, path: Path) -> list[Path]:
+    """Half peak-to-peak pitch oscillation against speed (paper Fig. 2: large at low and high speed)."""
+    fig, ax = plt.subplots(figsize=(5.5, 3.6))
+    for k2, d in df.groupby("k2"):
+        d = d.sort_values("speed")
+        ax.plot(d["speed"], np.degrees(d["pitch_amplitude"]), "o", ms=4, label=f"k2 = {k2:g}")
+    ax.set_xlabel("measured speed [m/s]")
+    ax.set_ylabel("pitch amplitude [deg]")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return save(fig, path)

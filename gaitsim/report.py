@@ -1,0 +1,220 @@
+"""The paper report: tables and figures from a finished sweep folder.
+
+``build_report("paper", "results/paper")`` (called by ``gaitsim sweep configs/paper.yaml``) writes:
+
+- ``summary.csv``: every episode (k2, speed, seed, initial pitch, all summary figures);
+- ``tilt_table.md``: the 3x3 tilt-to-gait table (episodes and strides) and the rule share;
+- ``gait_stats.md``: per gait, speed range, stride period, duty factor, flight, lags, ratio;
+- ``ramps.md``: the gait sequence of each ramp;
+- figures ``fig_gaits``, ``fig_gait_vs_speed``, ``fig_pitch_amplitude``, ``fig_ramp_*`` (PNG + SVG);
+- ``report.md``: all of the above on one page.
+"""
+from __future__ import annotations
+
+import warnings
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from gaitsim.analysis.events import rising_edges
+from gaitsim.analysis.gaits import DESCRIPTION, GAIT_TABLE, GAITS, STATES, strides
+from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize
+from gaitsim.analysis.table import rule_share, tilt_table_markdown
+from gaitsim.analysis.tilt import stride_tilts
+from gaitsim.record import EpisodeFileError, read_episode
+
+
+def _episode_files(out: Path) -> list[Path]:
+    manifest = out / "manifest.csv"
+    if manifest.exists():
+        m = pd.read_csv(manifest)
+        files = [out / f for f in m["file"].dropna() if isinstance(f, str) and f]
+    else:
+        files = sorted(out.glob("*.h5"))
+    return [f for f in files if f.exists()]
+
+
+def _params(attrs: dict) -> dict:
+    cfg = yaml.safe_load(attrs["config"])
+    speed = cfg["speed"]
+    ramp = isinstance(speed, dict)
+    return {"k2": float(cfg["feedback"]["k2"]), "ramp": ramp,
+            "ramp_kind": ("accel" if speed["end"] > speed["start"] else "decel") if ramp else "",
+            "speed_param": float("nan") if ramp else float(speed),
+            "seed": int(cfg["seed"]), "initial_pitch": float(cfg["initial"]["pitch"])}
+
+
+def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
+    """(episode table, ramp records, per-stride table of constant-speed k2>0 episodes)."""
+    rows, ramps, stride_rows = [], [], []
+    for f in _episode_files(out):
+        try:
+            traces, attrs = read_episode(f)
+        except EpisodeFileError:
+            continue
+        p = _params(attrs)
+        a = _analysis_config(attrs)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            s = summarize(traces, attrs, a)
+        row = {"file": f.name, **p, **{k: v for k, v in s.items() if k not in ("seed",)}}
+        rows.append(row)
+        if p["ramp"]:
+            ramps.append({**p, "file": f.name, "timeline": gait_timeline(traces, attrs, a)})
+        elif s.get("status") == "ok":
+            time = traces["time"]
+            st = strides(rising_edges(traces["legs/swing"], time), a.level_threshold, t_from=a.warmup)
+            for s_, tl in zip(st, stride_tilts(traces, st, a.late_stance, a.tilt_threshold)):
+                stride_rows.append({"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
+                                    "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
+                                    "pitch_pair1": tl[2], "pitch_pair2": tl[3],
+                                    "load_diff_pair1": tl[4], "load_diff_pair2": tl[5]})
+    return pd.DataFrame(rows), ramps, pd.DataFrame(stride_rows)
+
+
+def _fmt(v, digits=2):
+    return "-" if v is None or (isinstance(v, float) and not np.isfinite(v)) else f"{v:.{digits}f}"
+
+
+def gait_stats(df: pd.DataFrame) -> str:
+    """Markdown: per steady gait (constant speed, k2 > 0)."""
+    d = df[(~df.ramp) & (df.k2 > 0) & df.steady.astype(bool)]
+    lines = ["| gait | episodes | seeds | speed range [m/s] | stride period [s] | duty factor | flight fraction "
+             "| lag pair1 (RF/LH) | lag pair2 (LF/RH) | leg:body frequency | pitch amplitude [deg] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for g in GAITS:
+        e = d[d.gait == g]
+        if e.empty:
+            lines.append(f"| {g} | 0 | - | not observed | | | | | | | |")
+            continue
+        ratio = e.leg_body_ratio.median()
+        lines.append(
+            f"| {g} | {len(e)} | {','.join(str(s) for s in sorted(set(e.seed)))} "
+            f"| {e.speed.min():.2f}-{e.speed.max():.2f} | {_fmt(e.stride_period.median(), 3)} "
+            f"| {_fmt(e.duty_factor.median())} | {_fmt(e.flight_fraction.median())} | {_fmt(e.lag1.median())} "
+            f"| {_fmt(e.lag2.median())} | 1:{_fmt(ratio, 1)} | {_fmt(np.degrees(e.pitch_amplitude.median()))} |")
+    return "\n".join(lines) + "\n"
+
+
+def stride_table(st: pd.DataFrame) -> str:
+    """3x3 table over strides: rows tilt of pair 1, columns tilt of pair 2, cells = gait counts."""
+    if st.empty:
+        return "(no strides)\n"
+    lines = ["| 1st pair \\ 2nd pair | " + " | ".join(f"2nd {t}" for t in STATES) + " |", "|---|---|---|---|"]
+    for t1 in STATES:
+        cells = []
+        for t2 in STATES:
+            c = st[(st.tilt_pair1 == t1) & (st.tilt_pair2 == t2)]
+            pred = GAIT_TABLE[(t1, t2)]
+            n = len(c)
+            hit = int((c.gait == pred).sum())
+            top = ", ".join(f"{g} {k}" for g, k in Counter(c.gait).most_common(3))
+            cells.append(f"rule: **{pred}**; {hit}/{n} agree; seen: {top or '-'}")
+        lines.append(f"| 1st {t1} | " + " | ".join(cells) + " |")
+    ok = st.tilt_pair1.isin(STATES) & st.tilt_pair2.isin(STATES)
+    agree = sum(GAIT_TABLE[(a, b)] == g for a, b, g in zip(st.tilt_pair1[ok], st.tilt_pair2[ok], st.gait[ok]))
+    lines += ["", f"Strides whose gait is the one the rule predicts from the measured tilts: "
+                  f"{agree}/{int(ok.sum())} ({100 * agree / max(1, int(ok.sum())):.0f}%)."]
+    # the mechanism itself: does the sign of each pair's lag follow the sign of its load difference?
+    for pair, lag in (("pair1", "lag1"), ("pair2", "lag2")):
+        x = st[np.isfinite(st[lag]) & np.isfinite(st[f"load_diff_{pair}"]) & (st[lag].abs() >= 0.05)]
+        if len(x):
+            same = int(((x[lag] > 0) == (x[f"load_diff_{pair}"] < 0)).sum())
+            lines.append(f"- {pair}: in {same}/{len(x)} split strides (|lag| >= 0.05) the more loaded leg "
+                         f"of the pair lifted later (fore-hind load difference sign vs lag sign).")
+    return "\n".join(lines) + "\n"
+
+
+def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
+    lines = []
+    for r in sorted(ramps, key=lambda r: (r["k2"], r["ramp_kind"])):
+        seq = []
+        for s in r["timeline"]:
+            if seq and seq[-1][0] == s["gait"]:
+                seq[-1][2], seq[-1][3] = s["speed_target"], seq[-1][3] + 1
+            else:
+                seq.append([s["gait"], s["speed_target"], s["speed_target"], 1])
+        kept = [x for x in seq if x[3] >= min_strides]
+        merged = []
+        for x in kept:
+            if merged and merged[-1][0] == x[0]:
+                merged[-1][2], merged[-1][3] = x[2], merged[-1][3] + x[3]
+            else:
+                merged.append(list(x))
+        text = " -> ".join(f"{g} ({a:.2f}-{b:.2f} m/s, {n} strides)" for g, a, b, n in merged)
+        lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} (seed {r['seed']}, `{r['file']}`): {text}")
+    return "\n".join(lines) + "\n"
+
+
+def _example_window(traces: dict, attrs: dict, gait: str, n_strides: int = 4):
+    """Start and end of the first run of n_strides strides of ``gait`` after the warm-up."""
+    a = _analysis_config(attrs)
+    st = strides(rising_edges(traces["legs/swing"], traces["time"]), a.level_threshold, t_from=a.warmup)
+    for i in range(len(st) - n_strides):
+        if all(s.gait == gait for s in st[i:i + n_strides]):
+            return st[i].start, st[i + n_strides - 1].start + st[i + n_strides - 1].period
+    return None
+
+
+def build_report(name: str, out: str | Path) -> Path:
+    from gaitsim import figures
+
+    if name != "paper":
+        raise ValueError(f"unknown report {name!r} (known: paper)")
+    out = Path(out)
+    df, ramps, st = collect(out)
+    if df.empty:
+        raise ValueError(f"{out}: no readable episode files")
+    df.to_csv(out / "summary.csv", index=False)
+    const = df[~df.ramp & (df.status == "ok")]
+    fb = const[const.k2 > 0]
+    base = const[const.k2 == 0]
+    made = []
+    made += figures.gait_vs_speed(const, out / "fig_gait_vs_speed")
+    made += figures.pitch_amplitude_vs_speed(const, out / "fig_pitch_amplitude")
+    examples = []
+    for g in GAITS:
+        cand = fb[(fb.gait == g) & fb.steady.astype(bool)]
+        if cand.empty:
+            continue
+        best = cand.iloc[0]
+        traces, attrs = read_episode(out / best.file)
+        win = _example_window(traces, attrs, g)
+        if win:
+            examples.append((f"{g} at {best.speed:.2f} m/s (seed {best.seed})", traces, *win))
+    if examples:
+        made += figures.gait_gallery(examples, out / "fig_gaits")
+    for r in ramps:
+        traces, _ = read_episode(out / r["file"])
+        made += figures.ramp_figure(traces, r["timeline"], f"k2 = {r['k2']:g}, {r['ramp_kind']}eration ramp",
+                                    out / f"fig_ramp_k2-{r['k2']:g}_{r['ramp_kind']}".replace(".", "p"))
+    table_ep = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
+    table_st = stride_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
+    (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
+                                       "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
+                                       "\n## Strides\n\n" + table_st)
+    stats = gait_stats(df)
+    (out / "gait_stats.md").write_text(stats)
+    seq = ramp_sequences(ramps)
+    (out / "ramps.md").write_text(seq)
+    k0 = Counter(base.gait)
+    ok, n = rule_share(fb)
+    a = _analysis_config(read_episode(out / df.file.iloc[0])[1])
+    report = [f"# gaitsim paper reproduction: {out}", "",
+              f"{len(df)} episodes ({len(const)} constant-speed ok, {len(ramps)} ramps); "
+              f"status counts: {dict(Counter(df.status))}.", "",
+              "## Without load feedback (k2 = 0)", "",
+              f"Gaits of {len(base)} constant-speed episodes: {dict(k0)}; "
+              f"steady: {int(base.steady.astype(bool).sum())}.", "",
+              "## With load feedback: steady gaits per class", "", stats,
+              "## Ramps (gait by stride; runs shorter than 3 strides omitted)", "", seq,
+              "## The 3x3 table", "", table_ep, "### By stride", "", table_st,
+              f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "
+              f"{a.late_stance:.0%} of each pair's stance, level if |pitch| < {a.tilt_threshold} rad "
+              f"(see docs/analysis.md).", "",
+              "## Figures", ""] + [f"![{p.stem}]({p.name})" for p in made if p.suffix == ".png"]
+    (out / "report.md").write_text("\n".join(report) + "\n")
+    return out / "report.md"
