@@ -60,7 +60,7 @@ physics:
   foot_friction: 1.0
   record_rate: 500
 initial:
-  vx: 0.0
+  vx: 0.0                  # standing start (null = start at the target speed: more falls, measured)
   pitch: 0.0
   hip: 0.0
 termination:

@@ -140,7 +140,7 @@ class ModelConfig(_Strict):
 
 class InitialConfig(_Strict):
     height: Optional[float] = Field(None, gt=0, description="torso height at t=0, m (None = standing on stance legs)")
-    vx: float = Field(0.0, description="forward speed at t=0, m/s")
+    vx: Optional[float] = Field(None, description="forward speed at t=0, m/s (None = the target speed at t=0)")
     pitch: float = Field(0.0, description="torso pitch at t=0, rad (positive nose-down)")
     hip: float = Field(0.0, description="hip angle of every leg at t=0, rad")
 
