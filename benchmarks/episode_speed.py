@@ -10,7 +10,7 @@ In one run it times, as medians of ``--repeats`` repeats:
    re-applied step by step (``setJointMotorControlArray`` + ``stepSimulation``), which
    reproduces the episode's motion and contacts exactly without sensing or control;
 2. gaitsim's full episode loop (``run_episode``): rate and ratio to both bare rates;
-3. HDF5 writing (``EpisodeResult.save``) as a share of the episode's time;
+3. HDF5 writing (``write_episode``, as a sweep worker does it) as a share of the episode's time;
 4. sweep throughput (``gaitsim.sweep.run_sweep``, process pool) with 1 and 2 workers;
 5. ``gaitsim classify DIR`` of a sweep folder of ``--classify-files`` episode files.
 
@@ -37,13 +37,20 @@ def median(xs):
     return statistics.median(xs)
 
 
+def _reset_like_run_episode(body, cfg) -> None:
+    """The initial state run_episode starts from (gaitsim/episode.py)."""
+    st = cfg.pd.stance.length_target
+    ini = cfg.initial
+    vx = getattr(ini, "vx", None)
+    body.reset(ini.height or body.standing_height(st, ini.hip), ini.pitch,
+               cfg.speed_at(0.0) if vx is None else vx, ini.hip, st)
+
+
 def bare_rate(cfg, steps: int, knee_force: float) -> float:
     from gaitsim._quiet import pybullet as pb
     from gaitsim.body import Body
     with Body(cfg) as body:
-        st = cfg.pd.stance.length_target
-        body.reset(body.standing_height(st, cfg.initial.hip), cfg.initial.pitch, cfg.initial.vx,
-                   cfg.initial.hip, st)
+        _reset_like_run_episode(body, cfg)
         body.actuate([0.0] * 4, [knee_force] * 4)
         c = body.client
         t0 = time.perf_counter()
@@ -57,9 +64,7 @@ def replay_rate(cfg, hip_torque, knee_force) -> tuple[float, float]:
     from gaitsim._quiet import pybullet as pb
     from gaitsim.body import Body
     with Body(cfg) as body:
-        st = cfg.pd.stance.length_target
-        ini = cfg.initial
-        body.reset(ini.height or body.standing_height(st, ini.hip), ini.pitch, ini.vx, ini.hip, st)
+        _reset_like_run_episode(body, cfg)
         c, r, joints = body.client, body.robot, body.hips + body.knees
         torque = pb.TORQUE_CONTROL
         # the last recorded row was sensed before its own step: replay up to it, then sense
@@ -73,13 +78,14 @@ def replay_rate(cfg, hip_torque, knee_force) -> tuple[float, float]:
 
 
 def _save_without_fsync(res, path: Path) -> float:
-    """Seconds to save with os.fsync made a no-op: the share of the write that is the fsync."""
+    """Seconds to write with os.fsync made a no-op: the share of the write that is the fsync."""
     import gaitsim.record as record
     real = record.os.fsync
     record.os.fsync = lambda fd: None
+    attrs = res.attrs()
     try:
         t0 = time.perf_counter()
-        res.save(path)
+        record.write_episode(path, res.traces, attrs)
         return time.perf_counter() - t0
     finally:
         record.os.fsync = real
@@ -98,21 +104,23 @@ def sweep_once(cfgfile: Path, workers: int, tmp: Path) -> float:
     df = run_sweep(cfgfile, out=tmp / f"sweep_w{workers}", workers=workers, force=True, progress=False)
     wall = time.perf_counter() - t0
     assert (df.status == "ok").all(), df[["episode", "status", "reason"]]
-    return wall
+    return wall, float(df.wall_time.median())
 
 
 def sweep_throughput(base: Path, duration: float, episodes: int, repeats: int, tmp: Path) -> dict:
     """1 and 2 workers, interleaved repeat by repeat (so a load change elsewhere hits both)."""
     cfgfile = _sweep_file(base, duration, episodes, tmp)
-    walls = {1: [], 2: []}
+    walls, loops = {1: [], 2: []}, {1: [], 2: []}
     for _ in range(repeats):
         for w in (1, 2):
-            walls[w].append(sweep_once(cfgfile, w, tmp))
+            wall, loop = sweep_once(cfgfile, w, tmp)
+            walls[w].append(wall)
+            loops[w].append(loop)
     out = {}
     for w, ws in walls.items():
         wall = median(ws)
         out[w] = {"episodes_per_s": episodes / wall, "wall_s": wall, "sim_s_per_wall_s": episodes * duration / wall,
-                  "walls": ws}
+                  "walls": ws, "episode_loop_s": median(loops[w])}
     return out
 
 
@@ -158,6 +166,7 @@ def main(argv=None) -> int:
 
     from gaitsim.config import load_config
     from gaitsim.episode import run_episode
+    from gaitsim.record import write_episode
 
     cfg = load_config(a.config, [f"duration={a.duration}"])
     steps = int(round(a.duration / cfg.physics.timestep))
@@ -169,7 +178,7 @@ def main(argv=None) -> int:
     assert rec.status == "ok", rec.reason
     ht, kf = rec.traces["legs/hip_torque"], rec.traces["legs/knee_force"]
 
-    bare, replay, episode, write_share, write_s, wall_s, nosync_s = [], [], [], [], [], [], []
+    bare, replay, episode, write_share, write_s, wall_s, nosync_s, attrs_s = [], [], [], [], [], [], [], []
     replay_x = None
     with tempfile.TemporaryDirectory(prefix="gaitsim-bench-") as d:
         tmp = Path(d)
@@ -180,8 +189,11 @@ def main(argv=None) -> int:
             res = run_episode(cfg)
             episode.append(res.steps_per_second)
             t0 = time.perf_counter()
-            res.save(tmp / f"ep{i}.h5")
-            w = time.perf_counter() - t0
+            attrs = res.attrs()          # the file's attributes (versions() looks up package metadata)
+            t1 = time.perf_counter()
+            write_episode(tmp / f"ep{i}.h5", res.traces, attrs)   # what the sweep times as write_time
+            w = time.perf_counter() - t1
+            attrs_s.append(t1 - t0)
             write_s.append(w)
             wall_s.append(res.wall_time)
             write_share.append(w / (res.wall_time + w))
@@ -205,7 +217,7 @@ def main(argv=None) -> int:
         "ratio_episode_to_bare": median(episode) / median(bare),
         "ratio_episode_to_replay": median(episode) / median(replay),
         "hdf5_write_s": median(write_s), "episode_wall_s": median(wall_s), "hdf5_share": median(write_share),
-        "hdf5_write_without_fsync_s": median(nosync_s),
+        "hdf5_write_without_fsync_s": median(nosync_s), "attrs_s": median(attrs_s),
         "sweep_1_worker": sw1, "sweep_2_workers": sw2,
         "sweep_speedup_2_vs_1": sw2["episodes_per_s"] / sw1["episodes_per_s"],
         "classify_files": a.classify_files, "classify_episode_s": a.classify_duration, "classify_wall_s": t_classify,
@@ -223,12 +235,15 @@ def main(argv=None) -> int:
           f"{100 * fig['hdf5_share']:.2f} %   target <= 2 %: {ok(fig['hdf5_share'] <= 0.02)}")
     print(f"  of which fsync      {(fig['hdf5_write_s'] - fig['hdf5_write_without_fsync_s']) * 1e3:10.1f} ms "
           f"(without it: {100 * fig['hdf5_write_without_fsync_s'] / fig['episode_wall_s']:.2f} %)")
+    print(f"  (+ attrs()          {fig['attrs_s'] * 1e3:10.1f} ms once per episode: config YAML, package versions)")
     print(f"sweep, 1 worker       {sw1['episodes_per_s']:10.2f} episodes/s  ({a.sweep_episodes} x {a.sweep_duration:g} s, "
           f"{sw1['wall_s']:.2f} s wall, {sw1['sim_s_per_wall_s']:.1f} sim-s/s)")
     print(f"sweep, 2 workers      {sw2['episodes_per_s']:10.2f} episodes/s  ({sw2['wall_s']:.2f} s wall, "
           f"{sw2['sim_s_per_wall_s']:.1f} sim-s/s)")
     print(f"speed-up 2 vs 1       {fig['sweep_speedup_2_vs_1']:10.2f} x   target >= 1.7: "
           f"{ok(fig['sweep_speedup_2_vs_1'] >= 1.7)}  (1-min load average before/after: {load:.2f}/{load_after:.2f})")
+    print(f"  episode loop in a worker: {sw1['episode_loop_s']:.3f} s with 1 worker, {sw2['episode_loop_s']:.3f} s with 2 "
+          f"(equal when the second core is free)")
     print(f"classify {a.classify_files} files    {t_classify:10.2f} s  ({a.classify_duration:g} s episodes, "
           f"gaitsim classify DIR)   target < 30 s: {ok(t_classify < 30)}")
     if a.json:

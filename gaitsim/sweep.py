@@ -55,6 +55,7 @@ LOCK = ".sweep.lock"
 BASE_COLUMNS = ["episode", "hash", "file", "status", "reason"]
 EXECUTORS = ("process", "dask", "serial")
 DASK_HINT = "pip install 'gaitsim[dask]'  (or: pip install 'dask[distributed]')"
+DASK_CONNECT_TIMEOUT = "20s"
 
 
 class SweepError(ConfigError):
@@ -612,11 +613,13 @@ def _process_job(cfg: EpisodeConfig, path: str) -> dict:
 
 
 def _remote_job(cfg: EpisodeConfig, urdf_text: Optional[str]) -> dict:
-    """On a dask worker: no shared filesystem, so the URDF travels as text and the traces come back."""
-    if cfg.model.urdf and urdf_text is not None:
-        local = Path(cfg.model.urdf)
-        same = local.is_file() and local.read_text() == urdf_text
-        if not same:
+    """On a dask worker: no shared filesystem, so the URDF travels as text and the traces come back.
+
+    The worker's own copy (same path, or its bundled model) is used only if it has the same text.
+    """
+    if urdf_text is not None:
+        local = cfg.urdf_path()
+        if not (local.is_file() and local.read_text() == urdf_text):
             with tempfile.TemporaryDirectory(prefix="gaitsim-") as d:
                 copy = Path(d) / local.name
                 copy.write_text(urdf_text)
@@ -719,25 +722,30 @@ def _import_distributed():
     return distributed
 
 
-def _run_dask(todo: list[Episode], out: Path, done, scheduler=None, **_) -> None:
-    from gaitsim.record import write_episode
+def _dask_connect(scheduler):
+    """(client, owned): a Client for ``scheduler`` (an address, a cluster, or a Client)."""
     distributed = _import_distributed()
     if scheduler is None:
         raise SweepError("--executor dask needs --scheduler ADDRESS of a running Dask scheduler "
                          "(e.g. tcp://10.0.0.5:8786)")
-    own = not isinstance(scheduler, distributed.Client)
+    if isinstance(scheduler, distributed.Client):
+        return scheduler, False
     try:
-        client = distributed.Client(scheduler) if own else scheduler
+        return distributed.Client(scheduler, timeout=DASK_CONNECT_TIMEOUT), True
     except Exception as exc:
         raise SweepError(f"--scheduler {scheduler}: cannot connect to the Dask scheduler ({exc})") from None
+
+
+def _run_dask(todo: list[Episode], out: Path, done, client=None, **_) -> None:
+    from gaitsim.record import write_episode
+    distributed = _import_distributed()
     urdf_cache: dict[str, str] = {}
 
     def urdf_text(cfg):
-        if not cfg.model.urdf:
-            return None
-        if cfg.model.urdf not in urdf_cache:
-            urdf_cache[cfg.model.urdf] = Path(cfg.model.urdf).read_text()
-        return urdf_cache[cfg.model.urdf]
+        path = str(cfg.urdf_path())
+        if path not in urdf_cache:
+            urdf_cache[path] = Path(path).read_text()
+        return urdf_cache[path]
 
     futures = {}
     try:
@@ -768,9 +776,7 @@ def _run_dask(todo: list[Episode], out: Path, done, scheduler=None, **_) -> None
             client.cancel(list(futures))
         raise
     finally:
-        if own:
-            with contextlib.suppress(Exception):
-                client.close()
+        futures.clear()
 
 
 def _dask_slots(client) -> int:
@@ -908,6 +914,16 @@ def run_sweep(path: str | Path | Sweep, out: str | Path | None = None, workers: 
             raise SweepError("--executor dask needs --scheduler ADDRESS of a running Dask scheduler "
                              "(e.g. tcp://10.0.0.5:8786)")
     sweep = path if isinstance(path, Sweep) else load_sweep(path, overrides)
+    client, owned = _dask_connect(scheduler) if executor == "dask" else (None, False)
+    try:
+        return _run_sweep(sweep, out, workers, force, executor, client, progress, log)
+    finally:
+        if owned:
+            with contextlib.suppress(Exception):
+                client.close()
+
+
+def _run_sweep(sweep: Sweep, out, workers, force, executor, client, progress, log):
     for m in sweep.warnings:
         log(m)
     out = Path(out) if out is not None else sweep.default_out()
@@ -989,7 +1005,7 @@ def run_sweep(path: str | Path | Sweep, out: str | Path | None = None, workers: 
         try:
             with prog:
                 if todo:
-                    run(todo, out, done, workers=n_workers, scheduler=scheduler)
+                    run(todo, out, done, workers=n_workers, client=client)
         except KeyboardInterrupt:
             stats["interrupted"] = True
             write_manifest(_frame(rows), out)
