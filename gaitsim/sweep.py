@@ -364,6 +364,11 @@ def load_sweep(path: str | Path, overrides: Iterable[str] = ()) -> Sweep:
         if key not in SWEEP_KEYS:
             common += texts([(key, value)], lambda k: _where(src, root, (k,)))
     expanded = expand(data["sweep"], src, root)
+    with _yaml_cache():
+        return _resolve(path, src, root, here, base_path, common, cli, expanded, report, texts, origin)
+
+
+def _resolve(path, src, root, here, base_path, common, cli, expanded, report, texts, origin) -> Sweep:
     swept: list[str] = []
     episodes, by_hash, messages = [], {}, []
     for name, values in expanded:
@@ -388,6 +393,37 @@ def load_sweep(path: str | Path, overrides: Iterable[str] = ()) -> Sweep:
         by_hash[ep.hash] = ep
         episodes.append(ep)
     return Sweep(path, base_path, episodes, swept, report, messages)
+
+
+@contextlib.contextmanager
+def _yaml_cache():
+    """Parse each YAML file once while a sweep's episodes are resolved (not once per episode).
+
+    ``load_config`` reads the base file (and its ``base:`` chain) for every episode; YAML
+    parsing is most of that time. Within this block gaitsim.config.read_yaml answers from a
+    cache keyed by file, mtime and size, with a fresh copy of the data each time.
+    """
+    import copy
+    import gaitsim.config as config
+    real = config.read_yaml
+    cache: dict = {}
+
+    def cached(path):
+        try:
+            st = Path(path).stat()
+            key = (str(Path(path).resolve()), st.st_mtime_ns, st.st_size)
+        except OSError:
+            return real(path)
+        if key not in cache:
+            cache[key] = real(path)
+        data, root = cache[key]
+        return copy.deepcopy(data), root
+
+    config.read_yaml = cached
+    try:
+        yield
+    finally:
+        config.read_yaml = real
 
 
 def _where_in_sweep(src: str, root, key: str) -> str:
@@ -647,17 +683,23 @@ def _mp_context():
 
 @contextlib.contextmanager
 def _importable_main():
-    """Workers re-import ``__main__`` from its file; hide a file that is not there (``python -``)."""
+    """Start workers without re-importing ``__main__`` (they only run gaitsim.sweep functions).
+
+    multiprocessing re-runs the main script (or module) in every spawned/forkserver worker; an
+    unguarded script would start its sweep again there, ``python -`` has no file to run.
+    """
     main = sys.modules.get("__main__")
-    path = getattr(main, "__file__", None)
-    hide = isinstance(path, str) and not os.path.isfile(path)
-    if hide:
-        del main.__file__
+    saved = {k: main.__dict__[k] for k in ("__file__", "__spec__") if main is not None and k in main.__dict__}
+    for k in saved:
+        if k == "__file__":
+            del main.__file__
+        else:
+            main.__spec__ = None
     try:
         yield
     finally:
-        if hide:
-            main.__file__ = path
+        for k, v in saved.items():
+            setattr(main, k, v)
 
 
 def _run_serial(todo: list[Episode], out: Path, done, **_) -> None:
