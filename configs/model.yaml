@@ -61,6 +61,8 @@ physics:
   record_rate: 500
 initial:
   vx: 0.0                  # standing start (null = start at the target speed: more falls, measured)
+  startup: 2.0             # s: speed parameters blend in from the slowest point (a standing start at
+                           # high-speed gains tipped 8% of episodes over in the first 1.5 s)
   pitch: 0.0
   hip: 0.0
 termination:

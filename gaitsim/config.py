@@ -140,7 +140,9 @@ class ModelConfig(_Strict):
 
 class InitialConfig(_Strict):
     height: Optional[float] = Field(None, gt=0, description="torso height at t=0, m (None = standing on stance legs)")
-    vx: Optional[float] = Field(None, description="forward speed at t=0, m/s (None = the target speed at t=0)")
+    vx: Optional[float] = Field(0.0, description="forward speed at t=0, m/s (None = the target speed at t=0)")
+    startup: float = Field(0.0, ge=0, description="the speed parameters move linearly from the slowest "
+                                                 "speed_map point to the target over this time, s")
     pitch: float = Field(0.0, description="torso pitch at t=0, rad (positive nose-down)")
     hip: float = Field(0.0, description="hip angle of every leg at t=0, rad")
 
@@ -192,7 +194,17 @@ class EpisodeConfig(_Strict):
         return self
 
     def speed_at(self, t: float) -> float:
-        return self.speed.at(t) if isinstance(self.speed, SpeedRamp) else float(self.speed)
+        """Target speed at time t: the ramp (or constant), blended in from the slowest point during startup."""
+        v = self.speed.at(t) if isinstance(self.speed, SpeedRamp) else float(self.speed)
+        T = self.initial.startup
+        if T > 0 and t < T and self.speed_map:
+            v0 = self.speed_map[0].speed
+            v = v0 + (v - v0) * t / T
+        return v
+
+    @property
+    def speed_varies(self) -> bool:
+        return isinstance(self.speed, SpeedRamp) or (self.initial.startup > 0 and bool(self.speed_map))
 
     def urdf_path(self) -> Path:
         from gaitsim.model import bundled_urdf

@@ -68,7 +68,9 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
     buf = TraceBuffer(n_steps // every + 2)
     d = buf.data
     term = cfg.termination
+    varies = cfg.speed_varies
     ramp = isinstance(cfg.speed, SpeedRamp)
+    t_fixed = float('inf') if ramp else cfg.initial.startup  # after this the speed parameters are constant
     with Body(cfg) as body:
         st_len = cfg.pd.stance.length_target
         ini = cfg.initial
@@ -81,7 +83,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         step = 0
         for step in range(n_steps):
             t = step * dt
-            if ramp:
+            if varies and t <= t_fixed + dt:
                 params = control_params(cfg, cfg.speed_at(t))
             sen = body.sense()
             if not _finite(sen.x, sen.z, sen.pitch, sen.vx, *sen.hip, *sen.length, *sen.load):
@@ -98,7 +100,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
                 r = buf.n
                 d["time"][r] = t
                 d["body/x"][r], d["body/z"][r], d["body/pitch"][r], d["body/vx"][r] = sen.x, sen.z, sen.pitch, sen.vx
-                d["body/speed_target"][r] = cfg.speed_at(t) if ramp else cfg.speed
+                d["body/speed_target"][r] = cfg.speed_at(t) if varies else cfg.speed
                 d["legs/load"][r] = sen.load
                 d["legs/load_feedback"][r] = state.load_filtered
                 d["legs/contact"][r] = sen.contact

@@ -1,0 +1,70 @@
+"""The paper's claims, measured by the simulation itself.
+
+The fast tests run in the default suite (a few seconds each); the ``slow`` ones run the
+constant-speed claims over several seeds (``pytest -m slow``, a few minutes on 2 cores).
+The full reproduction is ``gaitsim sweep configs/paper.yaml`` (docs/reproduction.md).
+"""
+import pytest
+
+from gaitsim import run_episode
+from gaitsim.analysis import summarize
+from gaitsim.config import load_config
+from tests.conftest import ROOT
+
+MODEL = ROOT / "configs" / "model.yaml"
+
+
+def gait(*overrides):
+    cfg = load_config(MODEL, ["duration=16", "analysis.warmup=5", *overrides])
+    r = run_episode(cfg)
+    assert r.status == "ok", r.reason
+    return summarize(r.traces, r.attrs())
+
+
+def test_slow_walk_needs_load_feedback():
+    """At 0.25 m/s the same model walks with k2 > 0 and trots with k2 = 0 (same seed, same speed)."""
+    with_fb = gait("speed=0.25", "feedback.k2=0.07", "seed=0")
+    without = gait("speed=0.25", "feedback.k2=0", "seed=0")
+    assert without["gait"] == "trot" and without["steady"]
+    assert with_fb["gait"] in ("LS-walk", "DS-walk"), with_fb["gait"]
+    assert with_fb["duty_factor"] > 0.5 and with_fb["flight_fraction"] == 0.0   # a walk: no flight
+    assert abs(with_fb["lag1"]) >= 0.05 and abs(with_fb["lag2"]) >= 0.05
+
+
+def test_fast_gallop_needs_load_feedback():
+    """At about 2.2 m/s, k2 > 0 gallops (pairs split in opposite directions, 1:1 body rhythm); k2 = 0 trots."""
+    with_fb = gait("speed=2.27", "feedback.k2=0.07", "seed=0")
+    without = gait("speed=2.27", "feedback.k2=0", "seed=0")
+    assert without["gait"] == "trot"
+    assert with_fb["gait"] in ("RT-gallop", "LT-gallop"), with_fb["gait"]
+    assert with_fb["lag1"] * with_fb["lag2"] < 0
+    assert with_fb["flight_fraction"] > 0.05
+    assert 0.8 < with_fb["leg_body_ratio"] < 1.25
+
+
+def test_medium_speed_trots_with_load_feedback():
+    row = gait("speed=1.14", "feedback.k2=0.07", "seed=0")
+    assert row["gait"] == "trot" and row["steady"]
+    assert abs(row["speed"] - 1.1) < 0.2
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("speed", [0.25, 0.48, 1.14, 1.96, 2.58])
+def test_no_feedback_always_trots(speed):
+    for seed in range(4):
+        row = gait(f"speed={speed}", "feedback.k2=0", f"seed={seed}", "duration=20")
+        assert row["gait"] == "trot", (speed, seed, row["gait"])
+        assert abs(row["lag1"]) < 0.05 and abs(row["lag2"]) < 0.05
+        assert abs(row["speed"] - speed) < 0.25 * speed
+
+
+@pytest.mark.slow
+def test_both_walks_at_the_same_parameters():
+    gaits = {gait("speed=0.25", "feedback.k2=0.07", f"seed={s}", "duration=20")["gait"] for s in range(6)}
+    assert {"LS-walk", "DS-walk"} <= gaits, gaits
+
+
+@pytest.mark.slow
+def test_both_gallop_leads_at_the_same_parameters():
+    gaits = {gait("speed=2.27", "feedback.k2=0.07", f"seed={s}", "duration=20")["gait"] for s in range(5)}
+    assert {"RT-gallop", "LT-gallop"} <= gaits, gaits
