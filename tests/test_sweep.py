@@ -414,3 +414,15 @@ def test_dask_local_cluster(tmp_path):
         b, _ = read_episode(tmp_path / "ref" / f)
         assert all(a[k].tobytes() == b[k].tobytes() for k in TRACES)
     assert_folder_consistent(tmp_path / "dask", 3)
+
+
+def test_a_script_without_main_guard_can_run_a_sweep(tmp_path):
+    """Workers do not re-run the calling script (which would start the sweep again in each)."""
+    path = sweep_file(tmp_path, "sweep:\n  grid: {seed: [0, 1, 2]}\n", duration=0.3)
+    script = tmp_path / "notebook_like.py"
+    script.write_text("from gaitsim.sweep import run_sweep\n"
+                      f"df = run_sweep({str(path)!r}, out={str(tmp_path / 'out')!r}, workers=2, progress=False)\n"
+                      "print(sorted(set(df.status)))\n")
+    r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "['ok']", r.stdout + r.stderr
