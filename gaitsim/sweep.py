@@ -15,11 +15,11 @@ A sweep config names a base episode config and a ``sweep`` section (format in do
     df = run_sweep("configs/sweep_example.yaml", out="results/ex", workers=2)
 
 Each episode is resolved exactly as ``gaitsim run BASE --set KEY=VALUE ...`` would resolve it,
-named ``<hash12>.h5`` after a hash of its resolved config (``EpisodeConfig.to_yaml()``, plus the
-URDF file's content), and written atomically. ``manifest.csv`` lists every episode (swept values, status, summary
-figures, file); it is rewritten atomically as episodes finish, and a rerun trusts the files,
-not the manifest: finished episodes (status ok or fell) are skipped, missing or failed ones
-run again.
+named ``<hash12>.h5`` after a hash of its resolved config (``EpisodeConfig.to_yaml()``, plus
+the URDF file's content), and written atomically. ``manifest.csv`` lists every episode
+(swept values, status, summary figures, file); it is rewritten atomically as episodes finish,
+and a rerun trusts the files, not the manifest: finished episodes (status ok or fell) are
+skipped, missing or failed ones run again.
 """
 from __future__ import annotations
 
