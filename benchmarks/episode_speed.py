@@ -233,8 +233,8 @@ def main(argv=None) -> int:
     print(f"ratio episode/replay  {fig['ratio_episode_to_replay']:10.2f}")
     print(f"HDF5 write            {fig['hdf5_write_s'] * 1e3:10.1f} ms of {fig['episode_wall_s']:.2f} s = "
           f"{100 * fig['hdf5_share']:.2f} %   target <= 2 %: {ok(fig['hdf5_share'] <= 0.02)}")
-    print(f"  of which fsync      {(fig['hdf5_write_s'] - fig['hdf5_write_without_fsync_s']) * 1e3:10.1f} ms "
-          f"(without it: {100 * fig['hdf5_write_without_fsync_s'] / fig['episode_wall_s']:.2f} %)")
+    print(f"  without fsync       {fig['hdf5_write_without_fsync_s'] * 1e3:10.1f} ms "
+          f"({100 * fig['hdf5_write_without_fsync_s'] / fig['episode_wall_s']:.2f} %; the difference is the fsync)")
     print(f"  (+ attrs()          {fig['attrs_s'] * 1e3:10.1f} ms once per episode: config YAML, package versions)")
     print(f"sweep, 1 worker       {sw1['episodes_per_s']:10.2f} episodes/s  ({a.sweep_episodes} x {a.sweep_duration:g} s, "
           f"{sw1['wall_s']:.2f} s wall, {sw1['sim_s_per_wall_s']:.1f} sim-s/s)")
