@@ -67,12 +67,48 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
         elif s.get("status") == "ok":
             time = traces["time"]
             st = strides(rising_edges(traces["legs/swing"], time), a.level_threshold, t_from=a.warmup)
-            for s_, tl in zip(st, stride_tilts(traces, st, a.late_stance, a.tilt_threshold)):
-                stride_rows.append({"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
-                                    "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
-                                    "pitch_pair1": tl[2], "pitch_pair2": tl[3],
-                                    "load_diff_pair1": tl[4], "load_diff_pair2": tl[5]})
+            windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
+            for i, (s_, tl) in enumerate(zip(st, stride_tilts(traces, st, a.late_stance, a.tilt_threshold))):
+                row = {"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
+                       "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
+                       "pitch_pair1": tl[2], "pitch_pair2": tl[3],
+                       "load_diff_pair1": tl[4], "load_diff_pair2": tl[5]}
+                for w, rows_w in windows.items():
+                    row.update({f"pitch_pair1_w{w}": rows_w[i][2], f"pitch_pair2_w{w}": rows_w[i][3],
+                                f"load_diff_pair1_w{w}": rows_w[i][4], f"load_diff_pair2_w{w}": rows_w[i][5]})
+                stride_rows.append(row)
     return pd.DataFrame(rows), ramps, pd.DataFrame(stride_rows)
+
+
+WINDOWS = (0.25, 0.5, 1.0)  # latter fractions of a pair's common stance compared in the report
+
+
+def window_sensitivity(st: pd.DataFrame) -> str:
+    """Per gait and window: how often the sign of the pitch (and of the load difference) in the
+    pair's stance matches the direction of the pair's lag, over split pair-strides (|lag| >= 0.05)."""
+    if st.empty:
+        return "(no strides)\n"
+    lines = ["| gait | split pair-strides | " + " | ".join(f"pitch sign, last {w:.0%}" for w in WINDOWS) + " | "
+             + " | ".join(f"load sign, last {w:.0%}" for w in WINDOWS) + " |",
+             "|---|---|" + "---|" * (2 * len(WINDOWS))]
+    for g in list(GAITS) + ["all"]:
+        parts = []
+        for pair, lag in (("pair1", "lag1"), ("pair2", "lag2")):
+            d = st if g == "all" else st[st.gait == g]
+            parts.append(d[np.isfinite(d[lag]) & (d[lag].abs() >= 0.05)].assign(_lag=lambda x, l=lag: x[l], _pair=pair))
+        d = pd.concat(parts)
+        if d.empty:
+            continue
+        cells = []
+        for kind in ("pitch", "load_diff"):
+            for w in WINDOWS:
+                col = np.where(d._pair == "pair1", d[f"{kind}_pair1_w{w}"], d[f"{kind}_pair2_w{w}"])
+                ok = np.isfinite(col)
+                # lag > 0 (fore leg first) <-> nose up (pitch < 0) <-> hind leg more loaded (fore - hind < 0)
+                agree = ((d._lag.to_numpy() > 0) == (col < 0))[ok]
+                cells.append(f"{100 * agree.mean():.0f}%" if ok.any() else "-")
+        lines.append(f"| {g} | {len(d)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
 
 
 def _fmt(v, digits=2):
@@ -193,9 +229,11 @@ def build_report(name: str, out: str | Path) -> Path:
                                     out / f"fig_ramp_k2-{r['k2']:g}_{r['ramp_kind']}".replace(".", "p"))
     table_ep = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
     table_st = stride_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
+    sens = window_sensitivity(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
-                                       "\n## Strides\n\n" + table_st)
+                                       "\n## Strides\n\n" + table_st +
+                                       "\n## Which window of the stance explains the lag\n\n" + sens)
     stats = gait_stats(df)
     (out / "gait_stats.md").write_text(stats)
     seq = ramp_sequences(ramps)
@@ -212,6 +250,7 @@ def build_report(name: str, out: str | Path) -> Path:
               "## With load feedback: steady gaits per class", "", stats,
               "## Ramps (gait by stride; runs shorter than 3 strides omitted)", "", seq,
               "## The 3x3 table", "", table_ep, "### By stride", "", table_st,
+              "### Which part of the pair's stance explains the lag (sign agreement)", "", sens,
               f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "
               f"{a.late_stance:.0%} of each pair's stance, level if |pitch| < {a.tilt_threshold} rad "
               f"(see docs/analysis.md).", "",
