@@ -198,8 +198,10 @@ def _example_window(traces: dict, attrs: dict, gait: str, n_strides: int = 4):
 def build_report(name: str, out: str | Path) -> Path:
     from gaitsim import figures
 
+    if name == "gait_map":
+        return build_gait_map(out)
     if name != "paper":
-        raise ValueError(f"unknown report {name!r} (known: paper)")
+        raise ValueError(f"unknown report {name!r} (known: paper, gait_map)")
     out = Path(out)
     df, ramps, st = collect(out)
     if df.empty:
@@ -257,3 +259,32 @@ def build_report(name: str, out: str | Path) -> Path:
               "## Figures", ""] + [f"![{p.stem}]({p.name})" for p in made if p.suffix == ".png"]
     (out / "report.md").write_text("\n".join(report) + "\n")
     return out / "report.md"
+
+
+def build_gait_map(out: str | Path) -> Path:
+    """summary.csv and fig_gait_map (gait over target speed x k2) of a gait-map sweep."""
+    from gaitsim import figures
+    from gaitsim.analysis.summary import classify_file
+
+    out = Path(out)
+    rows = []
+    for f in _episode_files(out):
+        try:
+            traces, attrs = read_episode(f)
+        except EpisodeFileError:
+            continue
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            s = summarize(traces, attrs)
+        rows.append({"file": f.name, **_params(attrs), **{k: v for k, v in s.items() if k != "seed"}})
+    df = pd.DataFrame(rows)
+    df.to_csv(out / "summary.csv", index=False)
+    made = figures.gait_map(df[~df.ramp], out / "fig_gait_map")
+    table = df[~df.ramp].pivot_table(index="k2", columns="speed_param", values="gait",
+                                     aggfunc=lambda g: "/".join(sorted(set(g))))
+    md = ["| k2 \\ speed | " + " | ".join(f"{c:g}" for c in table.columns) + " |",
+          "|---|" + "---|" * len(table.columns)]
+    md += [f"| {k:g} | " + " | ".join(str(v) for v in r.values) + " |" for k, r in table.iterrows()]
+    (out / "gait_map.md").write_text("# Gait map (gaits over seeds)\n\n" + "\n".join(md) + "\n\n"
+                                     + "\n".join(f"![{p.stem}]({p.name})" for p in made if p.suffix == ".png") + "\n")
+    return out / "gait_map.md"
