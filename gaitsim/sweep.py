@@ -42,7 +42,8 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 
 import yaml
 
-from gaitsim.config import ConfigError, EpisodeConfig, load_config, parse_override, read_yaml, suggest
+from gaitsim.config import (ConfigError, EpisodeConfig, _line_of, load_config, parse_override, read_yaml,
+                            suggest)
 
 SWEEP_KEYS = ("base", "sweep", "report")
 BLOCK_KEYS = ("grid", "zip", "set")
@@ -67,21 +68,7 @@ class SweepError(ConfigError):
 
 def _line(root: yaml.Node | None, path: Sequence) -> int | None:
     """1-based line of the YAML node at ``path`` (mapping keys / list indices), if known."""
-    node, line = root, None
-    for part in path:
-        if isinstance(node, yaml.MappingNode):
-            for k, v in node.value:
-                if k.value == str(part):
-                    line, node = k.start_mark.line + 1, v
-                    break
-            else:
-                return line
-        elif isinstance(node, yaml.SequenceNode) and isinstance(part, int) and part < len(node.value):
-            node = node.value[part]
-            line = node.start_mark.line + 1
-        else:
-            return line
-    return line
+    return _line_of(root, tuple(path))
 
 
 def _where(source: str, root, path: Sequence) -> str:
