@@ -247,11 +247,15 @@ def _flatten(key: str, value: Any) -> list[tuple[str, Any]]:
 def config_hash(cfg: EpisodeConfig) -> str:
     """First 12 hex digits of the SHA-256 of the resolved config and the model it loads.
 
-    That is ``cfg.to_yaml()`` plus the SHA-256 of the URDF file's bytes, so an edited model
-    file is a new episode, not a finished one.
+    That is ``cfg.to_yaml()`` with the URDF named by its file name, plus the SHA-256 of the URDF
+    file's bytes, so an edited model file is a new episode, not a finished one.
     """
-    h = hashlib.sha256(cfg.to_yaml().encode())
-    h.update(b"\n# urdf sha256: " + _file_digest(cfg.urdf_path()).encode())
+    urdf = cfg.urdf_path()
+    # The URDF enters by content, not by where the checkout happens to be: the same sweep in
+    # another folder (or on another machine) has the same episode names.
+    portable = cfg.model_copy(update={"model": cfg.model.model_copy(update={"urdf": urdf.name})})
+    h = hashlib.sha256(portable.to_yaml().encode())
+    h.update(b"\n# urdf sha256: " + _file_digest(urdf).encode())
     return h.hexdigest()[:12]
 
 
