@@ -1,0 +1,32 @@
+"""The paper report builds from a (tiny) sweep: tables and figures exist and say what they should."""
+import pandas as pd
+
+from gaitsim.sweep import run_sweep
+from tests.conftest import ROOT
+
+
+def test_tiny_paper_sweep_builds_the_report(tmp_path):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(f"""
+base: {ROOT / 'configs' / 'model.yaml'}
+report: paper
+duration: 4
+analysis: {{warmup: 1.0, steady_strides: 3}}
+sweep:
+  - grid: {{speed: [0.25, 2.27], feedback.k2: [0.0, 0.07]}}
+  - set: {{duration: 6}}
+    grid:
+      feedback.k2: [0.07]
+      speed: [{{start: 0.5, end: 2.5, accel: 0.5, hold: 1}}]
+""")
+    out = tmp_path / "out"
+    run_sweep(cfg, out=out, workers=1, executor="serial")
+    summary = pd.read_csv(out / "summary.csv")
+    assert len(summary) == 5 and set(summary.k2) == {0.0, 0.07}
+    assert summary.ramp.sum() == 1
+    for name in ("report.md", "tilt_table.md", "gait_stats.md", "ramps.md", "fig_gait_vs_speed.png",
+                 "fig_pitch_amplitude.png", "fig_ramp_k2-0p07_accel.png"):
+        assert (out / name).stat().st_size > 0, name
+    assert "rule:" in (out / "tilt_table.md").read_text()
+    assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
+    assert (out / "fig_gait_vs_speed.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
