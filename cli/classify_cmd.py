@@ -1,7 +1,7 @@
 """`gaitsim classify FILE_OR_DIR...`: gaits, lags and tilts from recorded episodes.
 
 A folder with a manifest.csv (a sweep's output) is read through its manifest: the table
-lists each episode with its swept values, and episodes.csv and tilt_table.md are written there.
+lists each episode with its swept values, and episodes.csv and episodes_tilt_table.md are written there.
 """
 from __future__ import annotations
 
@@ -113,13 +113,13 @@ def _steady_filled(df):
 
 
 def _classify_sweep(folder: Path, warmup: Optional[float]):
-    """A sweep folder: classify its manifest's episodes; write episodes.csv and tilt_table.md there."""
+    """A sweep folder: classify its manifest's episodes; write episodes.csv and episodes_tilt_table.md there."""
     from gaitsim.analysis.table import tilt_table_markdown
     from gaitsim.sweep import _atomic_write_text, _read_meta, classify_sweep
 
     df, problems = classify_sweep(folder, warmup)
     keys = [k for k in (_read_meta(folder).get("swept_keys") or []) if k in df.columns]
     _atomic_write_text(folder / "episodes.csv", df.to_csv(index=False))
-    _atomic_write_text(folder / "tilt_table.md", tilt_table_markdown(_steady_filled(df)))
-    typer.echo(f"wrote {folder / 'episodes.csv'} and {folder / 'tilt_table.md'}", err=True)
+    _atomic_write_text(folder / "episodes_tilt_table.md", tilt_table_markdown(_steady_filled(df)))
+    typer.echo(f"wrote {folder / 'episodes.csv'} and {folder / 'episodes_tilt_table.md'}", err=True)
     return df, problems, keys

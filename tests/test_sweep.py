@@ -373,7 +373,7 @@ def test_classify_a_sweep_folder(tmp_path):
     table = pd.read_csv(out / "episodes.csv")
     assert list(table.columns[:5]) == ["episode", "hash", "speed", "termination.min_height", "status"]
     assert len(table) == 3 and "measured_speed" in table.columns
-    assert (out / "tilt_table.md").read_text().startswith("| 1st pair")
+    assert (out / "episodes_tilt_table.md").read_text().startswith("| 1st pair")
     one = cli("classify", out / table.file[0], "--format", "csv")   # a single file: as before
     assert one.returncode == 0 and "file" in one.stdout.splitlines()[0]
 
