@@ -20,7 +20,7 @@ cpg:                       # Matsuoka half-centres [supp?]
   init_noise: 0.5
 feedback:
   k1: 3.0                  # [supp?] hip-angle feedback
-  k2: 0.08                 # [supp?] leg-loading feedback, 1/N
+  k2: 0.07                 # leg-loading feedback, 1/N (recovered 0.08; docs/modelling-choices.md)
   theta0: -0.262           # [supp?]
   hip_reference: torso
   load_filter_tau: 0.0     # raw contact normal force, as the paper's tactile sensor

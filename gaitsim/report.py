@@ -173,13 +173,13 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
                 seq[-1][2], seq[-1][3] = s["speed_target"], seq[-1][3] + 1
             else:
                 seq.append([s["gait"], s["speed_target"], s["speed_target"], 1])
-        kept = [x for x in seq if x[3] >= min_strides]
-        merged = []
-        for x in kept:
-            if merged and merged[-1][0] == x[0]:
+        merged = []  # runs shorter than min_strides become "mixed"; consecutive mixed runs merge
+        for x in seq:
+            x = list(x) if x[3] >= min_strides else ["mixed", x[1], x[2], x[3]]
+            if merged and merged[-1][0] == x[0] == "mixed":
                 merged[-1][2], merged[-1][3] = x[2], merged[-1][3] + x[3]
             else:
-                merged.append(list(x))
+                merged.append(x)
         text = " -> ".join(f"{g} ({a:.2f}-{b:.2f} m/s, {n} strides)" for g, a, b, n in merged)
         lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} (seed {r['seed']}, `{r['file']}`): {text}")
     return "\n".join(lines) + "\n"
@@ -250,7 +250,7 @@ def build_report(name: str, out: str | Path) -> Path:
               f"Gaits of {len(base)} constant-speed episodes: {dict(k0)}; "
               f"steady: {int(base.steady.astype(bool).sum())}.", "",
               "## With load feedback: steady gaits per class", "", stats,
-              "## Ramps (gait by stride; runs shorter than 3 strides omitted)", "", seq,
+              "## Ramps (gait by stride; runs shorter than 3 strides shown as 'mixed')", "", seq,
               "## The 3x3 table", "", table_ep, "### By stride", "", table_st,
               "### Which part of the pair's stance explains the lag (sign agreement)", "", sens,
               f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "
