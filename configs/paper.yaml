@@ -29,3 +29,18 @@ sweep:
       speed:
         - {start: 0.25, end: 2.89, accel: 0.14, hold: 10}
         - {start: 2.89, end: 0.25, accel: 0.14, hold: 10}
+  # a second initial state, and slower ramps (0.05 m/s^2: the paper saw canters longer when slower)
+  - set: {duration: 39}
+    grid:
+      feedback.k2: [0.07]
+      seed: [1]
+      speed:
+        - {start: 0.25, end: 2.89, accel: 0.14, hold: 10}
+        - {start: 2.89, end: 0.25, accel: 0.14, hold: 10}
+  - set: {duration: 73}
+    grid:
+      feedback.k2: [0.07]
+      seed: [0, 1]
+      speed:
+        - {start: 0.25, end: 2.89, accel: 0.05, hold: 10}
+        - {start: 2.89, end: 0.25, accel: 0.05, hold: 10}

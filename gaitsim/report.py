@@ -43,6 +43,7 @@ def _params(attrs: dict) -> dict:
     ramp = isinstance(speed, dict)
     return {"k2": float(cfg["feedback"]["k2"]), "ramp": ramp,
             "ramp_kind": ("accel" if speed["end"] > speed["start"] else "decel") if ramp else "",
+            "ramp_accel": float(speed["accel"]) if ramp else float("nan"),
             "speed_param": float("nan") if ramp else float(speed),
             "seed": int(cfg["seed"]), "initial_pitch": float(cfg["initial"]["pitch"])}
 
@@ -166,7 +167,7 @@ def stride_table(st: pd.DataFrame) -> str:
 
 def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
     lines = []
-    for r in sorted(ramps, key=lambda r: (r["k2"], r["ramp_kind"])):
+    for r in sorted(ramps, key=lambda r: (r["k2"], r["ramp_kind"], -r["ramp_accel"], r["seed"])):
         seq = []
         for s in r["timeline"]:
             if seq and seq[-1][0] == s["gait"]:
@@ -181,8 +182,23 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
             else:
                 merged.append(x)
         text = " -> ".join(f"{g} ({a:.2f}-{b:.2f} m/s, {n} strides)" for g, a, b, n in merged)
-        lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} (seed {r['seed']}, `{r['file']}`): {text}")
+        established = []  # gaits that held >= 5 strides in a row, in order, with the speed they set in at
+        for g, a, _, n in seq:
+            if n >= 5 and (not established or established[-1][0] != g):
+                established.append((g, a))
+        text = ("**" + " -> ".join(f"{g} ({a:.2f})" for g, a in established) + "** (gaits held >= 5 strides, "
+                "target speed where each set in); stride by stride: " + text)
+        lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} at {r['ramp_accel']:g} m/s^2 (seed {r['seed']}, "
+                     f"`{r['file']}`): {text}")
     return "\n".join(lines) + "\n"
+
+
+def ramp_figure_name(r: dict) -> str:
+    """fig_ramp_k2-0p07_accel (paper's 0.14 m/s^2, seed 0), else with _a<accel>_s<seed> appended."""
+    name = f"fig_ramp_k2-{r['k2']:g}_{r['ramp_kind']}"
+    if not (abs(r["ramp_accel"] - 0.14) < 1e-9 and r["seed"] == 0):
+        name += f"_a{r['ramp_accel']:g}_s{r['seed']}"
+    return name.replace(".", "p")
 
 
 def _example_window(traces: dict, attrs: dict, gait: str, n_strides: int = 4):
@@ -227,8 +243,8 @@ def build_report(name: str, out: str | Path) -> Path:
         made += figures.gait_gallery(examples, out / "fig_gaits")
     for r in ramps:
         traces, _ = read_episode(out / r["file"])
-        made += figures.ramp_figure(traces, r["timeline"], f"k2 = {r['k2']:g}, {r['ramp_kind']}eration ramp",
-                                    out / f"fig_ramp_k2-{r['k2']:g}_{r['ramp_kind']}".replace(".", "p"))
+        title = f"k2 = {r['k2']:g}, {r['ramp_kind']}eration ramp at {r['ramp_accel']:g} m/s^2, seed {r['seed']}"
+        made += figures.ramp_figure(traces, r["timeline"], title, out / ramp_figure_name(r))
     table_ep = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
     table_st = stride_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     sens = window_sensitivity(st[st.k2 > 0]) if not st.empty else "(no strides)\n"

@@ -25,7 +25,7 @@ sweep:
     assert len(summary) == 5 and set(summary.k2) == {0.0, 0.07}
     assert summary.ramp.sum() == 1
     for name in ("report.md", "tilt_table.md", "gait_stats.md", "ramps.md", "fig_gait_vs_speed.png",
-                 "fig_pitch_amplitude.png", "fig_ramp_k2-0p07_accel.png"):
+                 "fig_pitch_amplitude.png", "fig_ramp_k2-0p07_accel_a0p5_s0.png"):
         assert (out / name).stat().st_size > 0, name
     assert "rule:" in (out / "tilt_table.md").read_text()
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
