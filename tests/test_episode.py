@@ -49,8 +49,13 @@ def test_same_seed_same_traces_different_seed_differs():
     assert not np.array_equal(a.traces["cpg/flexor"], c.traces["cpg/flexor"])
 
 
+SWEEP_CONFIGS = [p for p in CONFIGS if p not in EPISODE_CONFIGS]
+
+
+@pytest.mark.filterwarnings("error")
 @pytest.mark.parametrize("path", EPISODE_CONFIGS, ids=lambda p: p.name)
 def test_every_shipped_config_loads_and_steps(path):
+    """Every shipped episode config (and so the URDF it names) loads and steps 1 s, no warning, no NaN."""
     cfg = load_config(path, ["duration=1"])
     r = run_episode(cfg)
     assert r.status == "ok", r.reason
@@ -88,3 +93,14 @@ def test_cli_rejects_bad_key(tmp_path):
     assert r.returncode == 2
     assert "feedbak" in r.stderr and "did you mean 'feedback'" in r.stderr and "bad.yaml:2" in r.stderr
     assert not (tmp_path / "x.h5").exists()
+
+
+@pytest.mark.filterwarnings("error")
+@pytest.mark.parametrize("path", SWEEP_CONFIGS, ids=lambda p: p.name)
+def test_every_shipped_sweep_config_resolves(path):
+    """Every episode of every shipped sweep config validates, and its first episode steps."""
+    from gaitsim.sweep import load_sweep
+    sweep = load_sweep(path)
+    assert len(sweep.episodes) > 0
+    first = sweep.episodes[0].config.model_copy(update={"duration": 0.5})
+    assert run_episode(first).status == "ok"
