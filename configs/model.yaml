@@ -40,18 +40,20 @@ pd:
     length_kp: 1970
     length_kd: 40
 # Speed parameters: stance hip target and gain set the speed (our calibration: each point's
-# `speed` is the mean speed measured with k2 = 0, see docs/reproduction.md); the other five
-# keep the recovered values at every speed.
+# `speed` is the mean speed measured with k2 = 0, see docs/modelling-choices.md). The other
+# five speed parameters (cpg.s, cpg.tr, pd.stance.length_kp, pd.swing.length_target,
+# pd.swing.length_kp) keep the values above at every speed. The two given here shadow
+# pd.stance.hip_target and pd.stance.hip_kp.
 speed_map:
-  - {speed: 0.25, s: 1.71, tr: 0.0473, stance_hip_target: -0.30, stance_hip_kp: 4.0,  stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
-  - {speed: 0.48, s: 1.71, tr: 0.0473, stance_hip_target: -0.45, stance_hip_kp: 5.5,  stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
-  - {speed: 0.77, s: 1.71, tr: 0.0473, stance_hip_target: -0.60, stance_hip_kp: 7.5,  stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
-  - {speed: 1.14, s: 1.71, tr: 0.0473, stance_hip_target: -0.75, stance_hip_kp: 9.0,  stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
-  - {speed: 1.56, s: 1.71, tr: 0.0473, stance_hip_target: -0.90, stance_hip_kp: 11.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
-  - {speed: 1.96, s: 1.71, tr: 0.0473, stance_hip_target: -1.00, stance_hip_kp: 13.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
-  - {speed: 2.27, s: 1.71, tr: 0.0473, stance_hip_target: -1.05, stance_hip_kp: 15.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
-  - {speed: 2.58, s: 1.71, tr: 0.0473, stance_hip_target: -1.10, stance_hip_kp: 17.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
-  - {speed: 2.89, s: 1.71, tr: 0.0473, stance_hip_target: -1.15, stance_hip_kp: 19.0, stance_length_kp: 1970, swing_length_target: 0.117, swing_length_kp: 1860}
+  - {speed: 0.25, stance_hip_target: -0.30, stance_hip_kp: 4.0}
+  - {speed: 0.48, stance_hip_target: -0.45, stance_hip_kp: 5.5}
+  - {speed: 0.77, stance_hip_target: -0.60, stance_hip_kp: 7.5}
+  - {speed: 1.14, stance_hip_target: -0.75, stance_hip_kp: 9.0}
+  - {speed: 1.56, stance_hip_target: -0.90, stance_hip_kp: 11.0}
+  - {speed: 1.96, stance_hip_target: -1.00, stance_hip_kp: 13.0}
+  - {speed: 2.27, stance_hip_target: -1.05, stance_hip_kp: 15.0}
+  - {speed: 2.58, stance_hip_target: -1.10, stance_hip_kp: 17.0}
+  - {speed: 2.89, stance_hip_target: -1.15, stance_hip_kp: 19.0}
 physics:
   timestep: 0.001
   solver_iterations: 50

@@ -48,9 +48,9 @@ class PhasePD(_Strict):
 
 class PDConfig(_Strict):
     swing: PhasePD = PhasePD(hip_target=1.312, hip_kp=7.6, hip_kd=1.0,
-                             length_target=0.057, length_kp=1860.0, length_kd=40.0)
+                             length_target=0.117, length_kp=1860.0, length_kd=40.0)
     stance: PhasePD = PhasePD(hip_target=-0.438, hip_kp=8.13, hip_kd=1.0,
-                              length_target=0.130, length_kp=1970.0, length_kd=40.0)
+                              length_target=0.190, length_kp=1970.0, length_kd=40.0)
 
 
 class CPGConfig(_Strict):
@@ -75,16 +75,24 @@ class FeedbackConfig(_Strict):
 
 
 class SpeedPoint(_Strict):
-    """The speed parameters at one target speed; between points they are linearly interpolated."""
+    """The speed parameters at one target speed; between points they are linearly interpolated.
+
+    A point gives only the parameters that vary with speed; the others keep the values of the
+    ``cpg`` and ``pd`` sections at every speed. Every point must give the same parameters.
+    A parameter given here shadows its ``cpg``/``pd`` key (e.g. ``pd.stance.hip_kp``).
+    """
 
     speed: float = Field(gt=0, description="target forward speed, m/s")
-    s: float
-    tr: float = Field(gt=0)
-    stance_hip_target: float
-    stance_hip_kp: float = Field(ge=0)
-    stance_length_kp: float = Field(ge=0)
-    swing_length_target: float = Field(gt=0)
-    swing_length_kp: float = Field(ge=0)
+    s: Optional[float] = Field(None, description="tonic input (shadows cpg.s)")
+    tr: Optional[float] = Field(None, gt=0, description="rise time constant, s (shadows cpg.tr)")
+    stance_hip_target: Optional[float] = Field(None, description="rad (shadows pd.stance.hip_target)")
+    stance_hip_kp: Optional[float] = Field(None, ge=0, description="N m/rad (shadows pd.stance.hip_kp)")
+    stance_length_kp: Optional[float] = Field(None, ge=0, description="N/m (shadows pd.stance.length_kp)")
+    swing_length_target: Optional[float] = Field(None, gt=0, description="m (shadows pd.swing.length_target)")
+    swing_length_kp: Optional[float] = Field(None, ge=0, description="N/m (shadows pd.swing.length_kp)")
+
+    def given(self) -> tuple[str, ...]:
+        return tuple(k for k in SPEED_PARAMETERS if getattr(self, k) is not None)
 
 
 SPEED_PARAMETERS = ("s", "tr", "stance_hip_target", "stance_hip_kp", "stance_length_kp",
@@ -186,6 +194,9 @@ class EpisodeConfig(_Strict):
         speeds = [p.speed for p in self.speed_map]
         if speeds != sorted(speeds) or len(set(speeds)) != len(speeds):
             raise KeyProblem("speed_map", f"the speeds must be strictly increasing, got {speeds}")
+        given = sorted({p.given() for p in self.speed_map})
+        if len(given) > 1:
+            raise KeyProblem("speed_map", f"every point must give the same speed parameters, got {given}")
         lo_hi = (self.speed.lo, self.speed.hi) if isinstance(self.speed, SpeedRamp) else (self.speed, self.speed)
         if lo_hi[0] < speeds[0] - 1e-9 or lo_hi[1] > speeds[-1] + 1e-9:
             shown = f"{lo_hi[0]:g}" if lo_hi[0] == lo_hi[1] else f"{lo_hi[0]:g}..{lo_hi[1]:g}"

@@ -67,21 +67,26 @@ class ControlParams(NamedTuple):
 
 
 def speed_parameters(cfg: EpisodeConfig, speed: float) -> dict[str, float]:
-    """The seven speed parameters at ``speed``: linear in the speed_map, else the config's values."""
-    base = {"s": cfg.cpg.s, "tr": cfg.cpg.tr,
-            "stance_hip_target": cfg.pd.stance.hip_target, "stance_hip_kp": cfg.pd.stance.hip_kp,
-            "stance_length_kp": cfg.pd.stance.length_kp,
-            "swing_length_target": cfg.pd.swing.length_target, "swing_length_kp": cfg.pd.swing.length_kp}
+    """The seven speed parameters at ``speed``: those the speed_map gives, linear in speed between
+    its points (held beyond its ends); the rest from the ``cpg`` and ``pd`` sections."""
+    out = {"s": cfg.cpg.s, "tr": cfg.cpg.tr,
+           "stance_hip_target": cfg.pd.stance.hip_target, "stance_hip_kp": cfg.pd.stance.hip_kp,
+           "stance_length_kp": cfg.pd.stance.length_kp,
+           "swing_length_target": cfg.pd.swing.length_target, "swing_length_kp": cfg.pd.swing.length_kp}
     pts = cfg.speed_map
     if not pts:
-        return base
+        return out
+    keys = pts[0].given()
     if speed <= pts[0].speed:
-        return {k: getattr(pts[0], k) for k in SPEED_PARAMETERS}
+        out.update({k: getattr(pts[0], k) for k in keys})
+        return out
     for lo, hi in zip(pts, pts[1:]):
         if speed <= hi.speed:
             f = (speed - lo.speed) / (hi.speed - lo.speed)
-            return {k: (1 - f) * getattr(lo, k) + f * getattr(hi, k) for k in SPEED_PARAMETERS}
-    return {k: getattr(pts[-1], k) for k in SPEED_PARAMETERS}
+            out.update({k: (1 - f) * getattr(lo, k) + f * getattr(hi, k) for k in keys})
+            return out
+    out.update({k: getattr(pts[-1], k) for k in keys})
+    return out
 
 
 def control_params(cfg: EpisodeConfig, speed: float) -> ControlParams:

@@ -30,12 +30,12 @@ def test_pd_follows_phase():
     _, cmd = control_step(stance, sensors(hip=0.0, length=0.10), p, 0.001)
     assert cmd.swing == (False,) * 4
     assert all(t < 0 for t in cmd.hip_torque)     # stance target -0.438 rad: push the leg back
-    assert all(f > 0 for f in cmd.knee_force)     # extend towards 0.130 m
+    assert all(f > 0 for f in cmd.knee_force)     # extend towards 0.190 m
     swing = ControllerState(CPGState((-1.0,) * 4, (1.0,) * 4, (0.0,) * 4, (0.0,) * 4), (0.0,) * 4)
-    _, cmd = control_step(swing, sensors(hip=0.0, length=0.10), p, 0.001)
+    _, cmd = control_step(swing, sensors(hip=0.0, length=0.15), p, 0.001)
     assert cmd.swing == (True,) * 4
     assert all(t > 0 for t in cmd.hip_torque)     # swing target +1.312 rad: forward
-    assert all(f < 0 for f in cmd.knee_force)     # retract towards 0.057 m
+    assert all(f < 0 for f in cmd.knee_force)     # retract towards 0.117 m
 
 
 def test_speed_map_interpolates():
@@ -44,3 +44,25 @@ def test_speed_map_interpolates():
               swing_length_target=0.06, swing_length_kp=1800)
     cfg = config_from_dict({"speed": 1.5, "speed_map": [{"speed": 1.0, **pt}, {"speed": 2.0, **pt, "s": 2.0}]})
     assert speed_parameters(cfg, 1.5)["s"] == 1.5
+
+
+def test_every_speed_parameter_reaches_the_controller():
+    """With the shipped model, a key the speed_map does not give still acts; one it gives is shadowed."""
+    from gaitsim.config import load_config
+    from tests.conftest import ROOT
+    model = ROOT / "configs" / "model.yaml"
+    base = control_params(load_config(model, ["speed=1.0"]), 1.0)
+    for key, field in [("cpg.s=2.0", "s"), ("cpg.tr=0.06", "tr"), ("pd.stance.length_kp=1500", "st_len_kp"),
+                       ("pd.swing.length_target=0.1", "sw_len"), ("pd.swing.length_kp=1500", "sw_len_kp"),
+                       ("feedback.k2=0.01", "k2"), ("feedback.k1=2", "k1")]:
+        p = control_params(load_config(model, ["speed=1.0", key]), 1.0)
+        assert getattr(p, field) != getattr(base, field), key
+    shadowed = control_params(load_config(model, ["speed=1.0", "pd.stance.hip_kp=99"]), 1.0)
+    assert shadowed.st_hip_kp == base.st_hip_kp  # the speed_map gives stance_hip_kp
+
+
+def test_speed_map_points_must_agree_on_parameters():
+    import pytest
+    from gaitsim.config import ConfigError
+    with pytest.raises(ConfigError, match="same speed parameters"):
+        config_from_dict({"speed": 1.0, "speed_map": [{"speed": 0.5, "s": 1.0}, {"speed": 1.5, "tr": 0.05}]})
