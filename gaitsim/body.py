@@ -188,10 +188,13 @@ class Body:
             pb.resetJointState(r, h, hip, 0.0, physicsClientId=c)
             pb.resetJointState(r, k, leg_length - self.min_leg_length, 0.0, physicsClientId=c)
 
-    def standing_height(self, leg_length: float, hip: float = 0.0) -> float:
-        """Torso height at which feet of length ``leg_length`` just touch flat ground."""
-        hip_z = pb.getJointInfo(self.robot, self.hips[0], physicsClientId=self.client)[14][2]
-        return leg_length * math.cos(hip) + self.foot_radius - hip_z
+    def standing_height(self, leg_length: float, leg_angle: float = 0.0, pitch: float = 0.0) -> float:
+        """Torso height at which the lowest foot just touches flat ground, with every leg at
+        ``leg_angle`` from the vertical and the torso pitched by ``pitch`` (nose-down positive)."""
+        hx, _, hz = pb.getJointInfo(self.robot, self.hips[0], physicsClientId=self.client)[14]
+        # hips sit at (+-hx, hz) in the torso frame; pitching lowers the fore (p > 0) or hind hips
+        lowest_hip = -abs(hx * math.sin(pitch)) + hz * math.cos(pitch)
+        return leg_length * math.cos(leg_angle) + self.foot_radius - lowest_hip
 
     def sense(self) -> Sensors:
         c, r = self.client, self.robot

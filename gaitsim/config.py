@@ -152,7 +152,8 @@ class InitialConfig(_Strict):
     startup: float = Field(0.0, ge=0, description="the speed parameters move linearly from the slowest "
                                                  "speed_map point to the target over this time, s")
     pitch: float = Field(0.0, description="torso pitch at t=0, rad (positive nose-down)")
-    hip: float = Field(0.0, description="hip angle of every leg at t=0, rad")
+    hip: float = Field(0.0, description="every leg's angle from the vertical at t=0, rad (positive forward); "
+                                        "the lowest foot touches the ground")
 
 
 class TerminationConfig(_Strict):

@@ -74,8 +74,9 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
     with Body(cfg) as body:
         st_len = cfg.pd.stance.length_target
         ini = cfg.initial
-        height = ini.height or body.standing_height(st_len, ini.hip)
-        body.reset(height, ini.pitch, cfg.speed_at(0.0) if ini.vx is None else ini.vx, ini.hip, st_len)
+        # legs start at ini.hip from the vertical whatever the pitch (hip joint = leg angle + pitch)
+        height = ini.height or body.standing_height(st_len, ini.hip, ini.pitch)
+        body.reset(height, ini.pitch, cfg.speed_at(0.0) if ini.vx is None else ini.vx, ini.hip + ini.pitch, st_len)
         state = initial_controller_state(cfg)
         params = control_params(cfg, cfg.speed_at(0.0))
         status, reason, t = "ok", "", 0.0

@@ -20,7 +20,7 @@ import pandas as pd
 import yaml
 
 from gaitsim.analysis.events import rising_edges
-from gaitsim.analysis.gaits import DESCRIPTION, GAIT_TABLE, GAITS, STATES, strides
+from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts
@@ -69,8 +69,10 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
             time = traces["time"]
             st = strides(rising_edges(traces["legs/swing"], time), a.level_threshold, t_from=a.warmup)
             windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
-            for i, (s_, tl) in enumerate(zip(st, stride_tilts(traces, st, a.late_stance, a.tilt_threshold))):
+            chosen = windows.get(a.late_stance) or stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
+            for i, (s_, tl) in enumerate(zip(st, chosen)):
                 row = {"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
+                       "episode_gait": s.get("gait"), "episode_steady": bool(s.get("steady")),
                        "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
                        "pitch_pair1": tl[2], "pitch_pair2": tl[3],
                        "load_diff_pair1": tl[4], "load_diff_pair2": tl[5]}
@@ -86,16 +88,22 @@ WINDOWS = (0.25, 0.5, 1.0)  # latter fractions of a pair's common stance compare
 
 def window_sensitivity(st: pd.DataFrame) -> str:
     """Per gait and window: how often the sign of the pitch (and of the load difference) in the
-    pair's stance matches the direction of the pair's lag, over split pair-strides (|lag| >= 0.05)."""
+    pair's stance matches the direction of the pair's lag, over split pair-strides (|lag| >= 0.05).
+
+    A gait's row uses the strides of steady episodes of that gait that carry its label (so fast
+    strides that happen to look like a walk inside a gallop episode do not count as walks); the
+    last row uses every stride."""
     if st.empty:
         return "(no strides)\n"
+    every = st
+    st = st[st.episode_steady & (st.gait == st.episode_gait)]
     lines = ["| gait | split pair-strides | " + " | ".join(f"pitch sign, last {w:.0%}" for w in WINDOWS) + " | "
              + " | ".join(f"load sign, last {w:.0%}" for w in WINDOWS) + " |",
              "|---|---|" + "---|" * (2 * len(WINDOWS))]
     for g in list(GAITS) + ["all"]:
-        parts = []
+        parts = []  # pair-strides of this gait, both pairs stacked
         for pair, lag in (("pair1", "lag1"), ("pair2", "lag2")):
-            d = st if g == "all" else st[st.gait == g]
+            d = every if g == "all" else st[st.gait == g]
             parts.append(d[np.isfinite(d[lag]) & (d[lag].abs() >= 0.05)].assign(_lag=lambda x, l=lag: x[l], _pair=pair))
         d = pd.concat(parts)
         if d.empty:
@@ -117,22 +125,23 @@ def _fmt(v, digits=2):
 
 
 def gait_stats(df: pd.DataFrame) -> str:
-    """Markdown: per steady gait (constant speed, k2 > 0)."""
+    """Markdown: per steady gait (constant speed, k2 > 0), figures over the strides of that gait."""
     d = df[(~df.ramp) & (df.k2 > 0) & df.steady.astype(bool)]
     lines = ["| gait | episodes | seeds | speed range [m/s] | stride period [s] | duty factor | flight fraction "
-             "| lag pair1 (RF/LH) | lag pair2 (LF/RH) | leg:body frequency | pitch amplitude [deg] |",
+             "| lag pair1 (RF/LH) | lag pair2 (LF/RH) | leg:body (episodes) | pitch 1x / 2x [deg] |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for g in GAITS:
         e = d[d.gait == g]
         if e.empty:
             lines.append(f"| {g} | 0 | - | not observed | | | | | | | |")
             continue
-        ratio = e.leg_body_ratio.median()
+        rhythm = ", ".join(f"{k} x{n}" for k, n in e.leg_body.value_counts().items())
         lines.append(
             f"| {g} | {len(e)} | {','.join(str(s) for s in sorted(set(e.seed)))} "
             f"| {e.speed.min():.2f}-{e.speed.max():.2f} | {_fmt(e.stride_period.median(), 3)} "
-            f"| {_fmt(e.duty_factor.median())} | {_fmt(e.flight_fraction.median())} | {_fmt(e.lag1.median())} "
-            f"| {_fmt(e.lag2.median())} | 1:{_fmt(ratio, 1)} | {_fmt(np.degrees(e.pitch_amplitude.median()))} |")
+            f"| {_fmt(e.duty_factor.median())} | {_fmt(e.flight_fraction.min())}-{_fmt(e.flight_fraction.max())} "
+            f"| {_fmt(e.lag1.median())} | {_fmt(e.lag2.median())} | {rhythm} "
+            f"| {_fmt(np.degrees(e.pitch_1x.median()))} / {_fmt(np.degrees(e.pitch_2x.median()))} |")
     return "\n".join(lines) + "\n"
 
 

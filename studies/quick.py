@@ -12,7 +12,7 @@ import pandas as pd
 BASE = ["duration=15", "analysis.warmup=5"]
 MODEL = "configs/model.yaml"
 COLS = ["ov", "status", "speed", "stride_period", "duty_factor", "flight_fraction", "lag1", "lag2",
-        "lag_fore", "gait", "steady", "pitch_mean", "pitch_amplitude", "leg_body_ratio", "tilt_pair1", "tilt_pair2",
+        "rf_phase", "gait", "steady", "pitch_mean", "pitch_amplitude", "leg_body", "tilt_pair1", "tilt_pair2",
         "gait_counts"]
 
 

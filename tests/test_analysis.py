@@ -76,3 +76,52 @@ def test_tilt_table_counts_and_rule_share():
     assert "LS-walk x1, trot x1 (rule: LS-walk)" in md
     assert "RT-gallop x1 (rule: RT-gallop)" in md
     assert len(GAIT_TABLE) == 9 and len(set(GAIT_TABLE.values())) == 9
+
+
+def _traces_with_pitch(phases, pitch_of_time, duty=0.6, period=0.6, seconds=12.0, dt=0.002):
+    t, sw = synthetic_swing(phases, period=period, duty=duty, seconds=seconds, dt=dt)
+    return {"time": t, "legs/swing": sw, "body/pitch": pitch_of_time(t),
+            "legs/load": np.full((len(t), 4), 17.0)}
+
+
+@pytest.mark.parametrize("gait,lag", [("DS-walk", -0.25), ("LS-walk", 0.25)])
+def test_one_tilt_window_per_pair_and_stride_even_when_swings_do_not_overlap(gait, lag):
+    """Walk lags of 0.25 with a 0.2-stride swing: the two legs of a pair never swing together.
+    The pair's window must be the common stance before the pair's paired lift-offs (one per stride)."""
+    from gaitsim.analysis.tilt import pair_window, stride_tilts
+    from gaitsim.analysis.events import falling_edges
+    phases = IDEAL[gait][:2] + (0.5 + lag, lag)
+    tr = _traces_with_pitch(phases, lambda t: np.zeros_like(t), duty=0.8)
+    st = strides(rising_edges(tr["legs/swing"], tr["time"]), 0.05, t_from=1.0)
+    assert {s.gait for s in st} == {gait}
+    ends = falling_edges(tr["legs/swing"], tr["time"])
+    for s in st:
+        for fore, hind in ((1, 2), (0, 3)):
+            w = pair_window(ends[fore], ends[hind], s.onsets[fore], s.onsets[hind])
+            assert w is not None
+            # both legs in stance over the whole window
+            sel = (tr["time"] >= w[0] + 0.003) & (tr["time"] < w[1] - 0.003)
+            assert not tr["legs/swing"][sel][:, [fore, hind]].any()
+            # the window ends at the pair's first lift-off and is the long common stance (> 0.3 stride)
+            assert w[1] == pytest.approx(min(s.onsets[fore], s.onsets[hind]))
+            assert w[1] - w[0] > 0.3 * s.period
+    assert len(stride_tilts(tr, st, 1.0, 0.005)) == len(st)
+
+
+def test_tilt_sign_follows_pitch():
+    from gaitsim.analysis.tilt import stride_tilts
+    for value, state in ((0.02, "down"), (-0.02, "up"), (0.001, "level")):
+        tr = _traces_with_pitch(IDEAL["trot"], lambda t, v=value: np.full_like(t, v))
+        st = strides(rising_edges(tr["legs/swing"], tr["time"]), 0.05, t_from=1.0)
+        assert {r[0] for r in stride_tilts(tr, st, 1.0, 0.005)} == {state}
+
+
+@pytest.mark.parametrize("k,rhythm", [(1, "1:1"), (2, "1:2")])
+def test_leg_body_rhythm_from_pitch_harmonics(k, rhythm):
+    from gaitsim.analysis.summary import leg_body_rhythm, pitch_harmonics
+    period = 0.6
+    tr = _traces_with_pitch(IDEAL["trot"], lambda t: 0.03 * np.sin(2 * np.pi * k * t / period + 0.4), period=period)
+    st = strides(rising_edges(tr["legs/swing"], tr["time"]), 0.05, t_from=1.0)
+    a1, a2 = pitch_harmonics(tr["time"], tr["body/pitch"], st)
+    assert (a1 if k == 1 else a2) == pytest.approx(0.03, rel=0.05)
+    assert leg_body_rhythm(a1, a2) == rhythm

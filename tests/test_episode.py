@@ -70,7 +70,7 @@ def test_trot_without_load_feedback(tmp_path):
     row = classify_file(path)
     assert row["status"] == "ok"
     assert abs(row["lag1"]) < 0.05 and abs(row["lag2"]) < 0.05
-    assert abs(abs(row["lag_fore"]) - 0.5) < 0.05
+    assert abs(row["rf_phase"] - 0.5) < 0.05
     assert row["gait"] == "trot"
 
 
@@ -82,7 +82,9 @@ def test_cli_run_and_classify(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "gait" in r.stdout and out.exists()
     r = subprocess.run(cmd + ["classify", str(out), "--format", "csv"], capture_output=True, text=True)
-    assert r.returncode == 0 and r.stdout.startswith("name,") or "file" in r.stdout.splitlines()[0]
+    assert r.returncode == 0, r.stderr
+    header = r.stdout.splitlines()[0].split(",")
+    assert header[0] == "name" and "gait" in header and "lag1" in header
 
 
 def test_cli_rejects_bad_key(tmp_path):

@@ -39,7 +39,7 @@ def test_fast_gallop_needs_load_feedback():
     assert with_fb["gait"] in ("RT-gallop", "LT-gallop"), with_fb["gait"]
     assert with_fb["lag1"] * with_fb["lag2"] < 0
     assert with_fb["flight_fraction"] > 0.05
-    assert 0.8 < with_fb["leg_body_ratio"] < 1.25
+    assert with_fb["leg_body"] == "1:1"  # the body pitches once per stride
 
 
 def test_medium_speed_trots_with_load_feedback():

@@ -1,7 +1,7 @@
 """Gait names from the swing onsets of the four legs (the paper's nine classes).
 
-Lag of a diagonal pair = (hind swing onset - fore swing onset) / stride, wrapped to
-[-0.5, 0.5). Positive: the fore leg lifts first, which the paper's rule ties to the body
+Lag of a diagonal pair = (hind swing onset - fore swing onset) / stride, the hind onset
+being the one nearest to the fore onset (so |lag| <= 0.5). Positive: the fore leg lifts first, which the paper's rule ties to the body
 tilted *up* over that pair (the hind leg is more loaded and held longer in stance);
 negative: tilted *down*; |lag| < level_threshold: level (in phase).
 
@@ -63,10 +63,15 @@ def gait_name(lag1: float, lag2: float, level_threshold: float) -> str:
 class Stride:
     start: float            # s, LF swing onset that opens the stride
     period: float           # s
-    phase: tuple            # swing-onset phase of each leg in [0, 1), LF = 0
-    lag1: float             # 1st pair (RF fore, LH hind)
+    onsets: tuple           # s, the swing onsets paired in this stride: LF (= start), RF, LH, RH (nan if none)
+    lag1: float             # 1st pair (RF fore, LH hind), fraction of the stride
     lag2: float             # 2nd pair (LF fore, RH hind)
     gait: str
+
+    @property
+    def rf_phase(self) -> float:
+        """RF's swing onset within the LF stride, in [0, 1): 0.5 when the fore legs alternate."""
+        return (self.onsets[1] - self.start) / self.period
 
 
 def _nearest(times: np.ndarray, t: float) -> float:
@@ -79,7 +84,7 @@ def strides(onsets: list[np.ndarray], level_threshold: float, t_from: float = 0.
     """Cut the record into strides at LF swing onsets and measure each pair's lag.
 
     The lag of a pair is taken between a fore-leg onset and the *nearest* hind-leg onset, so
-    it lies in (-0.5, 0.5] stride by construction and never jumps at a window edge.
+    it lies within half a stride by construction (no wrapping, no jump at a window edge).
     """
     ref = onsets[LF][onsets[LF] >= t_from]
     out = []
@@ -95,9 +100,7 @@ def strides(onsets: list[np.ndarray], level_threshold: float, t_from: float = 0.
             lag1 = np.nan
         if abs(lag2) > 0.5:
             lag2 = np.nan
-        phase = (0.0, (t_rf - t0) / period, float(wrap((t_lh - t0) / period) % 1.0),
-                 float(wrap((t_rh - t0) / period) % 1.0))
-        out.append(Stride(float(t0), float(period), phase, float(lag1), float(lag2),
+        out.append(Stride(float(t0), float(period), (float(t0), t_rf, t_lh, t_rh), float(lag1), float(lag2),
                           gait_name(lag1, lag2, level_threshold)))
     return out
 

@@ -9,7 +9,7 @@ import yaml
 
 from gaitsim.analysis.events import rising_edges
 from gaitsim.analysis.gaits import episode_gait, strides
-from gaitsim.analysis.tilt import late_stance_tilts
+from gaitsim.analysis.tilt import stride_tilts
 from gaitsim.config import AnalysisConfig
 from gaitsim.record import read_episode
 
@@ -21,19 +21,48 @@ def _analysis_config(attrs: dict) -> AnalysisConfig:
         return AnalysisConfig()
 
 
-def body_frequency(pitch: np.ndarray, dt: float, fmin: float = 0.3) -> float:
-    """Dominant frequency of the pitch oscillation (Hz), from the FFT peak above fmin."""
-    x = pitch - pitch.mean()
-    if len(x) < 16:
-        return float("nan")
-    spec = np.abs(np.fft.rfft(x * np.hanning(len(x))))
-    freq = np.fft.rfftfreq(len(x), dt)
-    ok = freq >= fmin
-    return float(freq[ok][np.argmax(spec[ok])]) if ok.any() else float("nan")
+def pitch_harmonics(time: np.ndarray, pitch: np.ndarray, strides_: list) -> tuple[float, float]:
+    """Median amplitudes (rad) of the pitch oscillation once per stride (1x) and twice per stride (2x).
+
+    Each stride's pitch is projected on cos/sin of 2 pi k phase, k = 1, 2 (phase 0..1 over the
+    stride). 2x dominating is the paper's 1:2 leg:body rhythm (walks), 1x its 1:1 (gallops).
+    """
+    amps = []
+    for s in strides_:
+        sel = (time >= s.start) & (time < s.start + s.period)
+        if sel.sum() < 8:
+            continue
+        ph = 2 * np.pi * (time[sel] - s.start) / s.period
+        x = pitch[sel] - pitch[sel].mean()
+        amps.append([2 * abs(np.mean(x * np.exp(-1j * k * ph))) for k in (1, 2)])
+    if not amps:
+        return float("nan"), float("nan")
+    a1, a2 = np.median(np.array(amps), axis=0)
+    return float(a1), float(a2)
+
+
+def leg_body_rhythm(a1: float, a2: float, margin: float = 1.5) -> str:
+    """'1:2' if the twice-per-stride pitch component is margin x larger, '1:1' if the once-per-stride one is."""
+    if not (np.isfinite(a1) and np.isfinite(a2)):
+        return "none"
+    if a2 > margin * a1:
+        return "1:2"
+    if a1 > margin * a2:
+        return "1:1"
+    return "mixed"
+
+
+def _median(values) -> float:
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    return float(np.median(v)) if len(v) else float("nan")
 
 
 def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None) -> dict:
-    """All per-episode figures, computed from the traces after the warm-up."""
+    """All per-episode figures after the warm-up. Stride, duty, flight, lags, tilts and rhythm are
+    measured over the strides that carry the episode's gait (the longest run's label)."""
+    from gaitsim import LEGS
+
     a = analysis or _analysis_config(attrs)
     time = traces["time"]
     sel = time >= a.warmup
@@ -47,56 +76,61 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     t = time[sel]
     x = traces["body/x"][sel]
     row["speed"] = float((x[-1] - x[0]) / (t[-1] - t[0]))
-    onsets = rising_edges(traces["legs/swing"], time)
-    st = strides(onsets, a.level_threshold, t_from=a.warmup)
+    st = strides(rising_edges(traces["legs/swing"], time), a.level_threshold, t_from=a.warmup)
     row["strides"] = len(st)
     if len(st) < 2:
         row.update(gait="none", steady=False)
         return row
-    period = float(np.median([s.period for s in st]))
+    gait, steady, counts = episode_gait(st, a.steady_strides)
+    row["gait"], row["steady"] = gait, steady
+    row["gait_counts"] = ";".join(f"{g}:{n}" for g, n in sorted(counts.items()))
+    mine = [s for s in st if s.gait == gait] or st
+    row["gait_strides"] = len(mine)
+    period = _median([s.period for s in mine])
     row["stride_period"] = period
     row["stride_frequency"] = 1.0 / period
-    contact = traces["legs/contact"][sel]
-    swing = traces["legs/swing"][sel]
-    from gaitsim import LEGS
+    inside = np.zeros(len(time), bool)
+    for s in mine:
+        inside |= (time >= s.start) & (time < s.start + s.period)
+    contact = traces["legs/contact"][inside]
+    swing = traces["legs/swing"][inside]
     for j, leg in enumerate(LEGS):
         row[f"duty_{leg}"] = float(contact[:, j].mean())
         row[f"cpg_duty_{leg}"] = float(1.0 - swing[:, j].mean())
     row["duty_factor"] = float(contact.mean())
     row["flight_fraction"] = float((~contact.any(axis=1)).mean())
-    lag1 = np.array([s.lag1 for s in st])
-    lag2 = np.array([s.lag2 for s in st])
-    fore = np.array([s.phase[1] for s in st])
-    row["lag1"] = float(np.nanmedian(lag1)) if np.isfinite(lag1).any() else float("nan")
-    row["lag2"] = float(np.nanmedian(lag2)) if np.isfinite(lag2).any() else float("nan")
-    row["lag_fore"] = float(np.nanmedian(fore)) if np.isfinite(fore).any() else float("nan")
-    gait, steady, counts = episode_gait(st, a.steady_strides)
-    row["gait"], row["steady"] = gait, steady
-    row["gait_counts"] = ";".join(f"{g}:{n}" for g, n in sorted(counts.items()))
-    pitch = traces["body/pitch"][sel]
-    row["pitch_mean"] = float(pitch.mean())
-    row["pitch_amplitude"] = float(np.percentile(pitch, 95) - np.percentile(pitch, 5)) / 2
-    fb = body_frequency(pitch, float(np.median(np.diff(t))))
-    row["body_frequency"] = fb
-    row["leg_body_ratio"] = fb / row["stride_frequency"] if np.isfinite(fb) else float("nan")
-    tilts = late_stance_tilts(traces, a.late_stance, a.tilt_threshold, t_from=a.warmup)
-    for name, rows in tilts.items():
-        if rows:
-            row[f"tilt_{name}"] = Counter(r[3] for r in rows).most_common(1)[0][0]
-            row[f"pitch_{name}"] = float(np.median([r[1] for r in rows]))
-            row[f"load_diff_{name}"] = float(np.median([r[2] for r in rows]))
-        else:
-            row[f"tilt_{name}"] = "none"
+    row["lag1"] = _median([s.lag1 for s in mine])
+    row["lag2"] = _median([s.lag2 for s in mine])
+    row["rf_phase"] = _median([s.rf_phase for s in mine])
+    pitch = traces["body/pitch"]
+    row["pitch_mean"] = float(pitch[sel].mean())
+    row["pitch_amplitude"] = float(np.percentile(pitch[sel], 95) - np.percentile(pitch[sel], 5)) / 2
+    a1, a2 = pitch_harmonics(time, pitch, mine)
+    row["pitch_1x"], row["pitch_2x"] = a1, a2
+    row["leg_body"] = leg_body_rhythm(a1, a2)
+    tilts = stride_tilts(traces, mine, a.late_stance, a.tilt_threshold)
+    for k, name in enumerate(("pair1", "pair2")):
+        states = [r[k] for r in tilts if r[k] != "none"]
+        row[f"tilt_{name}"] = Counter(states).most_common(1)[0][0] if states else "none"
+        row[f"pitch_{name}"] = _median([r[2 + k] for r in tilts])
+        row[f"load_diff_{name}"] = _median([r[4 + k] for r in tilts])
     return row
 
 
 def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None) -> list[dict]:
-    """Gait stride by stride (for ramps): start time, target speed, measured speed, lags, gait."""
+    """Gait stride by stride (for ramps): start time, target speed, measured speed, lags, gait.
+
+    Strides start after the config's start-up blend (``initial.startup``), not the warm-up: a
+    ramp's first speeds matter."""
     a = analysis or _analysis_config(attrs)
     time = traces["time"]
     onsets = rising_edges(traces["legs/swing"], time)
+    try:
+        t_from = float(yaml.safe_load(attrs["config"])["initial"].get("startup", 0.0))
+    except Exception:
+        t_from = 0.0
     out = []
-    for s in strides(onsets, a.level_threshold, t_from=0.0):
+    for s in strides(onsets, a.level_threshold, t_from=t_from):
         i0, i1 = np.searchsorted(time, [s.start, s.start + s.period])
         i1 = min(i1, len(time) - 1)
         if i1 <= i0:
