@@ -5,17 +5,14 @@ import typer
 
 from gaitsim_cli.classify_cmd import classify
 from gaitsim_cli.run_cmd import run
+from gaitsim_cli.sweep_cmd import sweep
 
 app = typer.Typer(add_completion=False, no_args_is_help=True,
                   help="Quadruped gaits emerging from CPGs with leg-loading feedback (Fukuoka et al. 2015).")
 app.command()(run)
 app.command()(classify)
 
-try:  # the sweep runner lives in its own module
-    from gaitsim_cli.sweep_cmd import sweep
-    app.command()(sweep)
-except ImportError:  # pragma: no cover
-    pass
+app.command()(sweep)
 
 if __name__ == "__main__":
     app()

@@ -1,4 +1,4 @@
-# An example sweep (docs/sweep.md): 12 trot episodes of 8 s.
+# An example sweep (docs/sweep.md): 12 episodes of 8 s (k2 = 0 and 0.08).
 #   gaitsim sweep configs/sweep_example.yaml --dry-run
 #   gaitsim sweep configs/sweep_example.yaml --workers 2      # -> results/sweep_example/
 #   gaitsim classify results/sweep_example/

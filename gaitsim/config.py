@@ -32,7 +32,6 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
 
 
-PositiveFloat = Field(gt=0)
 
 
 class PhasePD(_Strict):

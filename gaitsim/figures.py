@@ -172,6 +172,6 @@ def gait_map(df, path: Path) -> list[Path]:
     seen = [g for g in list(GAITS) + ["none"] if g in set(df["gait"])]
     ax.legend([plt.Rectangle((0, 0), 1, 1, color=GAIT_COLOURS[g]) for g in seen], seen, ncol=len(seen),
               fontsize=7, loc="upper center", bbox_to_anchor=(0.5, 1.12), frameon=False)
-    ax.set_title("Gait map (hatched: not steady; x: fell)", fontsize=9, loc="left", y=1.1)
+    ax.set_title("Gait map (hatched: not steady; x: fell or diverged)", fontsize=9, loc="left", y=1.1)
     fig.tight_layout()
     return save(fig, path)

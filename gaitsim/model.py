@@ -18,7 +18,7 @@ from pathlib import Path
 
 from gaitsim import LEGS
 
-# Hip-to-foot-centre leg length = UPPER + LOWER + knee slider position.
+# Hip-to-foot-centre leg length = upper_length + lower_length + knee slider position.
 DUMMY_MASS = 1e-4  # kg: the two massless-in-spirit links of the planar base chain
 
 
@@ -45,10 +45,6 @@ class Geometry:
     @property
     def min_leg_length(self) -> float:
         return self.upper_length + self.lower_length
-
-    @property
-    def total_mass(self) -> float:
-        return self.torso_mass + 4 * (self.upper_mass + self.lower_mass + self.foot_mass)
 
     def hip_position(self, leg: str) -> tuple[float, float, float]:
         x = self.hip_x if leg.endswith("F") else -self.hip_x
