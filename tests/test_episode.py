@@ -12,7 +12,7 @@ from gaitsim.config import load_config
 from gaitsim.record import TRACES
 from tests.conftest import ROOT
 
-CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))
+CONFIGS = sorted((ROOT / "configs").glob("*.yaml")) + sorted((ROOT / "studies").glob("*.yaml"))
 EPISODE_CONFIGS = [p for p in CONFIGS if "sweep" not in p.read_text()]
 
 
