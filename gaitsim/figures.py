@@ -100,10 +100,15 @@ def ramp_figure(traces: dict, timeline: list[dict], title: str, path: Path) -> l
             seen.append(g)
     ax_g.set_yticks([])
     ax_g.set_ylabel("gait")
-    handles = [plt.Rectangle((0, 0), 1, 1, color=GAIT_COLOURS.get(g, "0.5")) for g in seen]
-    ax_g.legend(handles, seen, ncol=min(len(seen), 9), fontsize=7, loc="upper center",
-                bbox_to_anchor=(0.5, -0.1), frameon=False)
-    _footfalls(ax_c, t, traces["legs/contact"], t[0], t[-1])
+    if seen:  # an episode that fell before its first stride has no gait to show
+        handles = [plt.Rectangle((0, 0), 1, 1, color=GAIT_COLOURS.get(g, "0.5")) for g in seen]
+        ax_g.legend(handles, seen, ncol=min(len(seen), 9), fontsize=7, loc="upper center",
+                    bbox_to_anchor=(0.5, -0.1), frameon=False)
+    else:
+        ax_g.text(0.5, 0.5, "no complete stride", transform=ax_g.transAxes, ha="center", va="center",
+                  fontsize=8)
+    if len(t):
+        _footfalls(ax_c, t, traces["legs/contact"], t[0], t[-1])
     ax_p.plot(t, np.degrees(traces["body/pitch"]), color="k", lw=0.6)
     ax_p.set_ylabel("pitch [deg]")
     ax_p.set_xlabel("time [s]")

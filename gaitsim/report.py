@@ -64,7 +64,8 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
         row = {"file": f.name, **p, **{k: v for k, v in s.items() if k not in ("seed",)}}
         rows.append(row)
         if p["ramp"]:
-            ramps.append({**p, "file": f.name, "timeline": gait_timeline(traces, attrs, a)})
+            ramps.append({**p, "file": f.name, "status": s.get("status"), "end_time": s.get("end_time"),
+                          "timeline": gait_timeline(traces, attrs, a)})
         elif s.get("status") == "ok":
             time = traces["time"]
             st = strides(rising_edges(traces["legs/swing"], time), a.level_threshold, t_from=a.warmup)
@@ -197,8 +198,9 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
                 established.append((g, a))
         text = ("**" + " -> ".join(f"{g} ({a:.2f})" for g, a in established) + "** (gaits held >= 5 strides, "
                 "target speed where each set in); stride by stride: " + text)
+        ended = "" if r.get("status", "ok") == "ok" else f" **{r['status']} at t = {r['end_time']:.2f} s**;"
         lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} at {r['ramp_accel']:g} m/s^2 (seed {r['seed']}, "
-                     f"`{r['file']}`): {text}")
+                     f"`{r['file']}`):{ended} {text}")
     return "\n".join(lines) + "\n"
 
 
@@ -253,6 +255,8 @@ def build_report(name: str, out: str | Path) -> Path:
     for r in ramps:
         traces, _ = read_episode(out / r["file"])
         title = f"k2 = {r['k2']:g}, {r['ramp_kind']}eration ramp at {r['ramp_accel']:g} m/s^2, seed {r['seed']}"
+        if r.get("status", "ok") != "ok":
+            title += f" ({r['status']} at t = {r['end_time']:.2f} s)"
         made += figures.ramp_figure(traces, r["timeline"], title, out / ramp_figure_name(r))
     table_ep = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
     table_st = stride_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"

@@ -30,3 +30,25 @@ sweep:
     assert "rule:" in (out / "tilt_table.md").read_text()
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
     assert (out / "fig_gait_vs_speed.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_report_survives_a_ramp_that_falls_before_its_first_stride(tmp_path):
+    cfg = tmp_path / "fall.yaml"
+    cfg.write_text(f"""
+base: {ROOT / 'configs' / 'model.yaml'}
+report: paper
+duration: 2
+analysis: {{warmup: 0.5, steady_strides: 3}}
+sweep:
+  - grid: {{speed: [1.14], feedback.k2: [0.07]}}
+  - set: {{termination.min_height: 0.5}}
+    grid:
+      feedback.k2: [0.07]
+      speed: [{{start: 2.5, end: 0.5, accel: 0.5, hold: 1}}]
+""")
+    out = tmp_path / "out"
+    run_sweep(cfg, out=out, workers=1, executor="serial")
+    summary = pd.read_csv(out / "summary.csv")
+    assert summary[summary.ramp].status.tolist() == ["fell"]
+    assert (out / "fig_ramp_k2-0p07_decel_a0p5_s0.png").stat().st_size > 0
+    assert "**fell at t = 0.00 s**" in (out / "ramps.md").read_text()

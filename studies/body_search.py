@@ -1,0 +1,77 @@
+"""Study: search body variants (Geometry fields x global config overrides) for steady canters.
+
+    python studies/body_search.py                # the grid below, about 4 min on 2 cores
+    python studies/body_search.py --csv out.csv  # also keep every episode's summary row
+
+For each body: k2 = 0.07 episodes over the trot-gallop band, and a count of the episodes that hold
+a canter of the paper's shape (steady, one pair split >= 0.08 of a stride, the other within 0.03).
+A search tool, not a result: whatever it finds must then pass the whole configs/paper.yaml.
+"""
+from __future__ import annotations
+
+import argparse
+import itertools
+import tempfile
+from multiprocessing import get_context
+from pathlib import Path
+
+import pandas as pd
+
+from gaitsim.model import Geometry, quadruped_urdf
+
+GEOMETRY = {"hip_x": [0.12, 0.15, 0.18], "torso_length": [0.36, 0.50]}
+CONFIG = {"pd.stance.length_kp": [1500, 1970, 2500]}
+SPEEDS = [1.3, 1.45, 1.6, 1.75, 1.9]
+SEEDS = [0, 1, 2, 3]
+
+
+def one(job: tuple[str, list[str]]) -> dict:
+    from gaitsim.analysis import summarize
+    from gaitsim.config import load_config
+    from gaitsim.episode import run_episode
+    body, overrides = job
+    cfg = load_config(Path(__file__).resolve().parents[1] / "configs" / "model.yaml", overrides)
+    r = run_episode(cfg)
+    row = summarize(r.traces, r.attrs())
+    row["body"] = body
+    row["overrides"] = " ".join(overrides)
+    return row
+
+
+def canter_shaped(row) -> bool:
+    lags = sorted([abs(row.lag1), abs(row.lag2)])
+    return bool(row.steady) and "canter" in row.gait and not row.gait.startswith("U") \
+        and lags[0] <= 0.03 and lags[1] >= 0.08
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--csv")
+    args = ap.parse_args()
+    tmp = Path(tempfile.mkdtemp(prefix="gaitsim_bodies_"))
+    jobs = []
+    gkeys, ckeys = list(GEOMETRY), list(CONFIG)
+    for gvals in itertools.product(*GEOMETRY.values()):
+        g = Geometry(**dict(zip(gkeys, gvals)))
+        urdf = tmp / ("_".join(f"{k}{v}" for k, v in zip(gkeys, gvals)) + ".urdf")
+        urdf.write_text(quadruped_urdf(g))
+        for cvals in itertools.product(*CONFIG.values()):
+            body = " ".join(f"{k}={v}" for k, v in zip(gkeys + ckeys, gvals + cvals))
+            base = [f"model.urdf={urdf}"] + [f"{k}={v}" for k, v in zip(ckeys, cvals)]
+            for v, s in itertools.product(SPEEDS, SEEDS):
+                jobs.append((body, base + [f"speed={v}", f"seed={s}", "duration=20"]))
+    with get_context("spawn").Pool(2) as pool:
+        df = pd.DataFrame(pool.map(one, jobs, chunksize=4))
+    df["canter_shaped"] = df.apply(canter_shaped, axis=1)
+    if args.csv:
+        df.to_csv(args.csv, index=False)
+    df["gait_s"] = df.gait.where(df.steady, df.gait + "?")
+    out = df.groupby("body").agg(
+        canters=("canter_shaped", "sum"), fell=("status", lambda s: int((s != "ok").sum())),
+        gaits=("gait_s", lambda s: ", ".join(f"{k} {v}" for k, v in s.value_counts().items())))
+    pd.set_option("display.width", 250, "display.max_colwidth", 160)
+    print(out.sort_values("canters", ascending=False).to_string())
+
+
+if __name__ == "__main__":
+    main()
