@@ -197,7 +197,7 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
             if n >= 5 and (not established or established[-1][0] != g):
                 established.append((g, a))
         text = ("**" + " -> ".join(f"{g} ({a:.2f})" for g, a in established) + "** (gaits held >= 5 strides, "
-                "target speed where each set in); stride by stride: " + text)
+                "target speed where each set in); stride by stride: " + text) if seq else "no complete stride"
         ended = "" if r.get("status", "ok") == "ok" else f" **{r['status']} at t = {r['end_time']:.2f} s**;"
         lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} at {r['ramp_accel']:g} m/s^2 (seed {r['seed']}, "
                      f"`{r['file']}`):{ended} {text}")

@@ -5,23 +5,24 @@ from gaitsim.sweep import run_sweep
 from tests.conftest import ROOT
 
 
-def test_tiny_paper_sweep_builds_the_report(tmp_path):
+def paper_report(tmp_path, duration: float, sweep: str):
+    """Run a tiny `report: paper` sweep on the shipped model; return its folder and summary table."""
     cfg = tmp_path / "tiny.yaml"
-    cfg.write_text(f"""
-base: {ROOT / 'configs' / 'model.yaml'}
-report: paper
-duration: 4
-analysis: {{warmup: 1.0, steady_strides: 3}}
-sweep:
-  - grid: {{speed: [0.25, 2.27], feedback.k2: [0.0, 0.07]}}
-  - set: {{duration: 6}}
-    grid:
-      feedback.k2: [0.07]
-      speed: [{{start: 0.5, end: 2.5, accel: 0.5, hold: 1}}]
-""")
+    cfg.write_text(f"base: {ROOT / 'configs' / 'model.yaml'}\nreport: paper\nduration: {duration}\n"
+                   "analysis: {warmup: 1.0, steady_strides: 3}\nsweep:\n" + sweep)
     out = tmp_path / "out"
     run_sweep(cfg, out=out, workers=1, executor="serial")
-    summary = pd.read_csv(out / "summary.csv")
+    return out, pd.read_csv(out / "summary.csv")
+
+
+def test_tiny_paper_sweep_builds_the_report(tmp_path):
+    out, summary = paper_report(tmp_path, 4, """
+  - grid: {speed: [0.25, 2.27], feedback.k2: [0.0, 0.07]}
+  - set: {duration: 6}
+    grid:
+      feedback.k2: [0.07]
+      speed: [{start: 0.5, end: 2.5, accel: 0.5, hold: 1}]
+""")
     assert len(summary) == 5 and set(summary.k2) == {0.0, 0.07}
     assert summary.ramp.sum() == 1
     for name in ("report.md", "tilt_table.md", "gait_stats.md", "ramps.md", "fig_gait_vs_speed.png",
@@ -33,22 +34,13 @@ sweep:
 
 
 def test_report_survives_a_ramp_that_falls_before_its_first_stride(tmp_path):
-    cfg = tmp_path / "fall.yaml"
-    cfg.write_text(f"""
-base: {ROOT / 'configs' / 'model.yaml'}
-report: paper
-duration: 2
-analysis: {{warmup: 0.5, steady_strides: 3}}
-sweep:
-  - grid: {{speed: [1.14], feedback.k2: [0.07]}}
-  - set: {{termination.min_height: 0.5}}
+    out, summary = paper_report(tmp_path, 2, """
+  - grid: {speed: [1.14], feedback.k2: [0.07]}
+  - set: {termination.min_height: 0.5}
     grid:
       feedback.k2: [0.07]
-      speed: [{{start: 2.5, end: 0.5, accel: 0.5, hold: 1}}]
+      speed: [{start: 2.5, end: 0.5, accel: 0.5, hold: 1}]
 """)
-    out = tmp_path / "out"
-    run_sweep(cfg, out=out, workers=1, executor="serial")
-    summary = pd.read_csv(out / "summary.csv")
     assert summary[summary.ramp].status.tolist() == ["fell"]
     assert (out / "fig_ramp_k2-0p07_decel_a0p5_s0.png").stat().st_size > 0
-    assert "**fell at t = 0.00 s**" in (out / "ramps.md").read_text()
+    assert "**fell at t = 0.00 s**; no complete stride" in (out / "ramps.md").read_text()
