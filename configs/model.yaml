@@ -37,7 +37,7 @@ pd:
     hip_kp: 8.13
     hip_kd: 1.0
     length_target: 0.190
-    length_kp: 1970
+    length_kp: 1500         # recovered 1970 [supp?]; a speed parameter in the paper, held fixed here (docs/modelling-choices.md)
     length_kd: 40
 # Speed parameters: stance hip target and gain set the speed (our calibration: each point's
 # `speed` is the mean speed measured with k2 = 0, see docs/modelling-choices.md). The other
@@ -45,15 +45,15 @@ pd:
 # pd.swing.length_kp) keep the values above at every speed. The two given here shadow
 # pd.stance.hip_target and pd.stance.hip_kp.
 speed_map:
-  - {speed: 0.25, stance_hip_target: -0.30, stance_hip_kp: 4.0}
-  - {speed: 0.48, stance_hip_target: -0.45, stance_hip_kp: 5.5}
-  - {speed: 0.77, stance_hip_target: -0.60, stance_hip_kp: 7.5}
-  - {speed: 1.14, stance_hip_target: -0.75, stance_hip_kp: 9.0}
-  - {speed: 1.56, stance_hip_target: -0.90, stance_hip_kp: 11.0}
-  - {speed: 1.96, stance_hip_target: -1.00, stance_hip_kp: 13.0}
-  - {speed: 2.27, stance_hip_target: -1.05, stance_hip_kp: 15.0}
-  - {speed: 2.58, stance_hip_target: -1.10, stance_hip_kp: 17.0}
-  - {speed: 2.89, stance_hip_target: -1.15, stance_hip_kp: 19.0}
+  - {speed: 0.23, stance_hip_target: -0.30, stance_hip_kp: 4.0}
+  - {speed: 0.46, stance_hip_target: -0.45, stance_hip_kp: 5.5}
+  - {speed: 0.74, stance_hip_target: -0.60, stance_hip_kp: 7.5}
+  - {speed: 1.08, stance_hip_target: -0.75, stance_hip_kp: 9.0}
+  - {speed: 1.48, stance_hip_target: -0.90, stance_hip_kp: 11.0}
+  - {speed: 1.85, stance_hip_target: -1.00, stance_hip_kp: 13.0}
+  - {speed: 2.14, stance_hip_target: -1.05, stance_hip_kp: 15.0}
+  - {speed: 2.43, stance_hip_target: -1.10, stance_hip_kp: 17.0}
+  - {speed: 2.72, stance_hip_target: -1.15, stance_hip_kp: 19.0}
 physics:
   timestep: 0.001
   solver_iterations: 50
@@ -63,7 +63,7 @@ physics:
   record_rate: 500
 initial:
   vx: 0.0                  # standing start (null = start at the target speed: more falls, measured)
-  startup: 2.0             # s: speed parameters blend in from the slowest point (a standing start at
+  startup: 3.0             # s: speed parameters blend in from the slowest point (a standing start at
                            # high-speed gains tipped 8% of episodes over in the first 1.5 s)
   pitch: 0.0
   hip: 0.0

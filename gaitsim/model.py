@@ -30,10 +30,10 @@ class Geometry:
     upper_mass: float = 0.5
     lower_mass: float = 0.2
     foot_mass: float = 0.05
-    torso_length: float = 0.36
+    torso_length: float = 0.50
     torso_width: float = 0.10
     torso_height: float = 0.06
-    hip_x: float = 0.15          # hips at +-hip_x from the torso centre of mass
+    hip_x: float = 0.12          # hips at +-hip_x from the torso centre of mass
     hip_z: float = 0.0
     com_x: float = 0.0           # torso centre of mass ahead of the geometric centre
     upper_length: float = 0.04   # hip to knee slider origin

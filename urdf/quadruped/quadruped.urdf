@@ -10,9 +10,9 @@
     <inertial><origin xyz="0 0 0"/><mass value="0.0001"/><inertia ixx="1e-08" iyy="1e-08" izz="1e-08" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <link name="torso">
-    <inertial><origin xyz="0 0 0"/><mass value="4"/><inertia ixx="0.00453333" iyy="0.0444" izz="0.0465333" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><origin xyz="-0 0 0"/><geometry><box size="0.36 0.1 0.06"/></geometry></visual>
-    <collision><origin xyz="-0 0 0"/><geometry><box size="0.36 0.1 0.06"/></geometry></collision>
+    <inertial><origin xyz="0 0 0"/><mass value="4"/><inertia ixx="0.00453333" iyy="0.0845333" izz="0.0866667" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><origin xyz="-0 0 0"/><geometry><box size="0.5 0.1 0.06"/></geometry></visual>
+    <collision><origin xyz="-0 0 0"/><geometry><box size="0.5 0.1 0.06"/></geometry></collision>
   </link>
   <joint name="base_x" type="prismatic">
     <parent link="world"/><child link="base_x_link"/>
@@ -49,7 +49,7 @@
   </link>
   <joint name="LF_hip" type="revolute">
     <parent link="torso"/><child link="LF_upper"/>
-    <origin xyz="0.15 0.05 0" rpy="0 0 0"/>
+    <origin xyz="0.12 0.05 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.6" upper="1.6" effort="100" velocity="100"/>
     <dynamics damping="0" friction="0"/>
@@ -81,7 +81,7 @@
   </link>
   <joint name="RF_hip" type="revolute">
     <parent link="torso"/><child link="RF_upper"/>
-    <origin xyz="0.15 -0.05 0" rpy="0 0 0"/>
+    <origin xyz="0.12 -0.05 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.6" upper="1.6" effort="100" velocity="100"/>
     <dynamics damping="0" friction="0"/>
@@ -113,7 +113,7 @@
   </link>
   <joint name="LH_hip" type="revolute">
     <parent link="torso"/><child link="LH_upper"/>
-    <origin xyz="-0.15 0.05 0" rpy="0 0 0"/>
+    <origin xyz="-0.12 0.05 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.6" upper="1.6" effort="100" velocity="100"/>
     <dynamics damping="0" friction="0"/>
@@ -145,7 +145,7 @@
   </link>
   <joint name="RH_hip" type="revolute">
     <parent link="torso"/><child link="RH_upper"/>
-    <origin xyz="-0.15 -0.05 0" rpy="0 0 0"/>
+    <origin xyz="-0.12 -0.05 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.6" upper="1.6" effort="100" velocity="100"/>
     <dynamics damping="0" friction="0"/>
