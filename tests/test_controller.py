@@ -52,7 +52,7 @@ def test_every_speed_parameter_reaches_the_controller():
     from tests.conftest import ROOT
     model = ROOT / "configs" / "model.yaml"
     base = control_params(load_config(model, ["speed=1.0"]), 1.0)
-    for key, field in [("cpg.s=2.0", "s"), ("cpg.tr=0.06", "tr"), ("pd.stance.length_kp=1500", "st_len_kp"),
+    for key, field in [("cpg.s=2.0", "s"), ("cpg.tr=0.06", "tr"), ("pd.stance.length_kp=1800", "st_len_kp"),
                        ("pd.swing.length_target=0.1", "sw_len"), ("pd.swing.length_kp=1500", "sw_len_kp"),
                        ("feedback.k2=0.01", "k2"), ("feedback.k1=2", "k1")]:
         p = control_params(load_config(model, ["speed=1.0", key]), 1.0)

@@ -22,9 +22,9 @@ def gait(*overrides):
 
 
 def test_slow_walk_needs_load_feedback():
-    """At 0.25 m/s the same model walks with k2 > 0 and trots with k2 = 0 (same seed, same speed)."""
-    with_fb = gait("speed=0.25", "feedback.k2=0.07", "seed=0")
-    without = gait("speed=0.25", "feedback.k2=0", "seed=0")
+    """At 0.23 m/s the same model walks with k2 > 0 and trots with k2 = 0 (same seed, same speed)."""
+    with_fb = gait("speed=0.23", "feedback.k2=0.07", "seed=0")
+    without = gait("speed=0.23", "feedback.k2=0", "seed=0")
     assert without["gait"] == "trot" and without["steady"]
     assert with_fb["gait"] in ("LS-walk", "DS-walk"), with_fb["gait"]
     assert with_fb["duty_factor"] > 0.5 and with_fb["flight_fraction"] == 0.0   # a walk: no flight
@@ -32,9 +32,9 @@ def test_slow_walk_needs_load_feedback():
 
 
 def test_fast_gallop_needs_load_feedback():
-    """At about 2.2 m/s, k2 > 0 gallops (pairs split in opposite directions, 1:1 body rhythm); k2 = 0 trots."""
-    with_fb = gait("speed=2.27", "feedback.k2=0.07", "seed=0")
-    without = gait("speed=2.27", "feedback.k2=0", "seed=0")
+    """At about 2.1 m/s, k2 > 0 gallops (pairs split in opposite directions, 1:1 body rhythm); k2 = 0 trots."""
+    with_fb = gait("speed=2.14", "feedback.k2=0.07", "seed=0")
+    without = gait("speed=2.14", "feedback.k2=0", "seed=0")
     assert without["gait"] == "trot"
     assert with_fb["gait"] in ("RT-gallop", "LT-gallop"), with_fb["gait"]
     assert with_fb["lag1"] * with_fb["lag2"] < 0
@@ -42,14 +42,25 @@ def test_fast_gallop_needs_load_feedback():
     assert with_fb["leg_body"] == "1:1"  # the body pitches once per stride
 
 
+def test_canter_between_trot_and_gallop_needs_load_feedback():
+    """At about 1.45 m/s, k2 > 0 canters: one diagonal pair splits, the other stays in phase; k2 = 0 trots."""
+    with_fb = gait("speed=1.48", "feedback.k2=0.07", "seed=0")
+    without = gait("speed=1.48", "feedback.k2=0", "seed=0")
+    assert without["gait"] == "trot"
+    assert with_fb["gait"] in ("R-canter", "L-canter") and with_fb["steady"], with_fb["gait"]
+    split, level = sorted([abs(with_fb["lag1"]), abs(with_fb["lag2"])], reverse=True)
+    assert split >= 0.08 and level <= 0.03
+    assert with_fb["flight_fraction"] > 0.05
+
+
 def test_medium_speed_trots_with_load_feedback():
-    row = gait("speed=1.14", "feedback.k2=0.07", "seed=0")
+    row = gait("speed=1.08", "feedback.k2=0.07", "seed=0")
     assert row["gait"] == "trot" and row["steady"]
     assert abs(row["speed"] - 1.1) < 0.2
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("speed", [0.25, 0.48, 1.14, 1.96, 2.58])
+@pytest.mark.parametrize("speed", [0.23, 0.46, 1.08, 1.85, 2.43])
 def test_no_feedback_always_trots(speed):
     for seed in range(4):
         row = gait(f"speed={speed}", "feedback.k2=0", f"seed={seed}", "duration=20")
@@ -60,11 +71,18 @@ def test_no_feedback_always_trots(speed):
 
 @pytest.mark.slow
 def test_both_walks_at_the_same_parameters():
-    gaits = {gait("speed=0.25", "feedback.k2=0.07", f"seed={s}", "duration=20")["gait"] for s in range(6)}
+    gaits = {gait("speed=0.23", "feedback.k2=0.07", f"seed={s}", "duration=20")["gait"] for s in range(6)}
     assert {"LS-walk", "DS-walk"} <= gaits, gaits
 
 
 @pytest.mark.slow
 def test_both_gallop_leads_at_the_same_parameters():
-    gaits = {gait("speed=2.27", "feedback.k2=0.07", f"seed={s}", "duration=20")["gait"] for s in range(5)}
+    gaits = {gait("speed=2.14", "feedback.k2=0.07", f"seed={s}", "duration=20")["gait"] for s in range(5)}
     assert {"RT-gallop", "LT-gallop"} <= gaits, gaits
+
+
+@pytest.mark.slow
+def test_both_canter_leads_at_the_same_parameters():
+    rows = [gait("speed=1.4", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in range(6, 12)]
+    steady = {r["gait"] for r in rows if r["steady"]}
+    assert {"R-canter", "L-canter"} <= steady, steady
