@@ -238,8 +238,9 @@ def build_report(name: str, out: str | Path) -> Path:
     fb = const[const.k2 > 0]
     base = const[const.k2 == 0]
     made = []
-    made += figures.gait_vs_speed(const, out / "fig_gait_vs_speed")
-    made += figures.pitch_amplitude_vs_speed(const, out / "fig_pitch_amplitude")
+    if not const.empty:  # a sweep of ramps only has no gait-vs-speed figures
+        made += figures.gait_vs_speed(const, out / "fig_gait_vs_speed")
+        made += figures.pitch_amplitude_vs_speed(const, out / "fig_pitch_amplitude")
     examples = []
     for g in GAITS:
         cand = fb[(fb.gait == g) & fb.steady.astype(bool)]

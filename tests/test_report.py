@@ -44,3 +44,14 @@ def test_report_survives_a_ramp_that_falls_before_its_first_stride(tmp_path):
     assert summary[summary.ramp].status.tolist() == ["fell"]
     assert (out / "fig_ramp_k2-0p07_decel_a0p5_s0.png").stat().st_size > 0
     assert "**fell at t = 0.00 s**; no complete stride" in (out / "ramps.md").read_text()
+
+
+def test_report_of_ramps_only(tmp_path):
+    out, summary = paper_report(tmp_path, 3, """
+  - grid:
+      feedback.k2: [0.07]
+      speed: [{start: 1.0, end: 1.5, accel: 0.5, hold: 1}]
+""")
+    assert summary.ramp.all()
+    assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
+    assert (out / "report.md").stat().st_size > 0 and not (out / "fig_gait_vs_speed.png").exists()
