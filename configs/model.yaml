@@ -64,7 +64,8 @@ physics:
 initial:
   vx: 0.0                  # standing start (null = start at the target speed: more falls, measured)
   startup: 3.0             # s: speed parameters blend in from the slowest point (a standing start at
-                           # high-speed gains tipped 8% of episodes over in the first 1.5 s)
+                           # high-speed gains tipped 8% of episodes over in the first 1.5 s; 2 s still
+                           # let 3 of 162 starts at the top speed fall on this body)
   pitch: 0.0
   hip: 0.0
 termination:

@@ -33,7 +33,7 @@ class Geometry:
     torso_length: float = 0.50
     torso_width: float = 0.10
     torso_height: float = 0.06
-    hip_x: float = 0.12          # hips at +-hip_x from the torso centre of mass
+    hip_x: float = 0.12          # hips at +-hip_x from the torso's geometric centre
     hip_z: float = 0.0
     com_x: float = 0.0           # torso centre of mass ahead of the geometric centre
     upper_length: float = 0.04   # hip to knee slider origin

@@ -175,6 +175,11 @@ def stride_table(st: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _ended(ramp: dict) -> str:
+    """'fell at t = 0.96 s' for a ramp that did not finish, else ''."""
+    return "" if ramp["status"] == "ok" else f"{ramp['status']} at t = {ramp['end_time']:.2f} s"
+
+
 def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
     lines = []
     for r in sorted(ramps, key=lambda r: (r["k2"], r["ramp_kind"], -r["ramp_accel"], r["seed"])):
@@ -198,7 +203,7 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
                 established.append((g, a))
         text = ("**" + " -> ".join(f"{g} ({a:.2f})" for g, a in established) + "** (gaits held >= 5 strides, "
                 "target speed where each set in); stride by stride: " + text) if seq else "no complete stride"
-        ended = "" if r.get("status", "ok") == "ok" else f" **{r['status']} at t = {r['end_time']:.2f} s**;"
+        ended = f" **{_ended(r)}**;" if _ended(r) else ""
         lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} at {r['ramp_accel']:g} m/s^2 (seed {r['seed']}, "
                      f"`{r['file']}`):{ended} {text}")
     return "\n".join(lines) + "\n"
@@ -256,8 +261,8 @@ def build_report(name: str, out: str | Path) -> Path:
     for r in ramps:
         traces, _ = read_episode(out / r["file"])
         title = f"k2 = {r['k2']:g}, {r['ramp_kind']}eration ramp at {r['ramp_accel']:g} m/s^2, seed {r['seed']}"
-        if r.get("status", "ok") != "ok":
-            title += f" ({r['status']} at t = {r['end_time']:.2f} s)"
+        if _ended(r):
+            title += f" ({_ended(r)})"
         made += figures.ramp_figure(traces, r["timeline"], title, out / ramp_figure_name(r))
     table_ep = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
     table_st = stride_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"

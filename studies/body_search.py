@@ -18,6 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from gaitsim.model import Geometry, quadruped_urdf
+from quick import run_overrides  # studies/ is the script's folder, hence on sys.path
 
 GEOMETRY = {"hip_x": [0.12, 0.15, 0.18], "torso_length": [0.36, 0.50]}
 CONFIG = {"pd.stance.length_kp": [1500, 1970, 2500]}
@@ -26,13 +27,8 @@ SEEDS = [0, 1, 2, 3]
 
 
 def one(job: tuple[str, list[str]]) -> dict:
-    from gaitsim.analysis import summarize
-    from gaitsim.config import load_config
-    from gaitsim.episode import run_episode
     body, overrides = job
-    cfg = load_config(Path(__file__).resolve().parents[1] / "configs" / "model.yaml", overrides)
-    r = run_episode(cfg)
-    row = summarize(r.traces, r.attrs())
+    row = run_overrides(overrides)
     row["body"] = body
     row["overrides"] = " ".join(overrides)
     return row

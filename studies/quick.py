@@ -6,27 +6,32 @@ from __future__ import annotations
 
 import sys
 from multiprocessing import get_context
+from pathlib import Path
 
 import pandas as pd
 
 BASE = ["duration=15", "analysis.warmup=5"]
-MODEL = "configs/model.yaml"
+MODEL = Path(__file__).resolve().parents[1] / "configs" / "model.yaml"
 COLS = ["ov", "status", "speed", "stride_period", "duty_factor", "flight_fraction", "lag1", "lag2",
         "rf_phase", "gait", "steady", "pitch_mean", "pitch_amplitude", "leg_body", "tilt_pair1", "tilt_pair2",
         "gait_counts"]
 
 
-def one(ov: str) -> dict:
+def run_overrides(overrides: list[str], config=MODEL) -> dict:
+    """One episode of ``config`` with BASE then ``overrides`` applied; its summary row."""
     from gaitsim.analysis import summarize
-    from gaitsim.config import config_from_dict, load_config
+    from gaitsim.config import load_config
     from gaitsim.episode import run_episode
+    r = run_episode(load_config(config, BASE + overrides))
+    return summarize(r.traces, r.attrs())
+
+
+def one(ov: str) -> dict:
     parts = ov.split()
-    cfgfile = None
+    cfgfile = MODEL
     if parts and parts[0].endswith(".yaml"):
         cfgfile, parts = parts[0], parts[1:]
-    cfg = load_config(cfgfile or MODEL, BASE + parts)
-    r = run_episode(cfg)
-    row = summarize(r.traces, r.attrs())
+    row = run_overrides(parts, cfgfile)
     row["ov"] = ov
     return row
 

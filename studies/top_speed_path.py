@@ -7,23 +7,21 @@ k2 = 0 and 0.07, seeds 0-1. Result in docs/reproduction.md, section 6.
 """
 import itertools
 from multiprocessing import get_context
-from pathlib import Path
 
 import pandas as pd
 
-MODEL = Path(__file__).resolve().parents[1] / "configs" / "model.yaml"
+from quick import run_overrides  # studies/ is the script's folder, hence on sys.path
 
 
 def one(job):
     T, K, k2, seed = job
-    from gaitsim.analysis import summarize
-    from gaitsim.config import load_config
-    from gaitsim.episode import run_episode
-    ov = [f"speed_map=[{{speed: 0.23, stance_hip_target: -0.30, stance_hip_kp: 4.0}}, {{speed: 3.0, stance_hip_target: {T}, stance_hip_kp: {K}}}]",
+    ov = [f"speed_map=[{{speed: 0.23, stance_hip_target: -0.30, stance_hip_kp: 4.0}}, "
+          f"{{speed: 3.0, stance_hip_target: {T}, stance_hip_kp: {K}}}]",
           "speed=3.0", f"feedback.k2={k2}", f"seed={seed}", "duration=20"]
-    r = run_episode(load_config(MODEL, ov))
-    row = summarize(r.traces, r.attrs()); row.update(T=T, K=K, k2=k2, seed=seed)
+    row = run_overrides(ov)
+    row.update(T=T, K=K, k2=k2, seed=seed)
     return row
+
 
 if __name__ == "__main__":
     jobs = list(itertools.product([-1.05, -1.15, -1.25, -1.35], [11, 13, 15, 19], [0, 0.07], [0, 1]))
