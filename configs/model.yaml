@@ -37,23 +37,24 @@ pd:
     hip_kp: 8.13
     hip_kd: 1.0
     length_target: 0.190
-    length_kp: 1500         # recovered 1970 [supp?]; a speed parameter in the paper, held fixed here (docs/modelling-choices.md)
+    length_kp: 1500         # recovered 1970 [supp?]; a speed parameter: the speed_map sets it (1500 up to 1.85 m/s)
     length_kd: 40
-# Speed parameters: stance hip target and gain set the speed (our calibration: each point's
-# `speed` is the mean speed measured with k2 = 0, see docs/modelling-choices.md). The other
-# five speed parameters (cpg.s, cpg.tr, pd.stance.length_kp, pd.swing.length_target,
-# pd.swing.length_kp) keep the values above at every speed. The two given here shadow
-# pd.stance.hip_target and pd.stance.hip_kp.
+# Speed parameters (our speed path; docs/modelling-choices.md): each point's `speed` is the mean
+# speed measured there with k2 = 0. Five of the paper's seven speed parameters vary with speed:
+# the stance hip target and gain set the speed; above 1.85 m/s the tonic input s falls, the stance
+# leg stiffens and the swing leg shortens (docs/reproduction.md, section 6: with s = 1.71 and
+# 1500 N/m held to the top, the gallop gave way to canters and trots above 2.1 m/s). cpg.tr and
+# pd.swing.length_kp keep the values above at every speed. A point's values shadow cpg.s,
+# pd.stance.hip_target, pd.stance.hip_kp, pd.stance.length_kp and pd.swing.length_target.
 speed_map:
-  - {speed: 0.23, stance_hip_target: -0.30, stance_hip_kp: 4.0}
-  - {speed: 0.46, stance_hip_target: -0.45, stance_hip_kp: 5.5}
-  - {speed: 0.74, stance_hip_target: -0.60, stance_hip_kp: 7.5}
-  - {speed: 1.08, stance_hip_target: -0.75, stance_hip_kp: 9.0}
-  - {speed: 1.48, stance_hip_target: -0.90, stance_hip_kp: 11.0}
-  - {speed: 1.85, stance_hip_target: -1.00, stance_hip_kp: 13.0}
-  - {speed: 2.14, stance_hip_target: -1.05, stance_hip_kp: 15.0}
-  - {speed: 2.43, stance_hip_target: -1.10, stance_hip_kp: 17.0}
-  - {speed: 2.72, stance_hip_target: -1.15, stance_hip_kp: 19.0}
+  - {speed: 0.23, stance_hip_target: -0.30, stance_hip_kp: 4.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
+  - {speed: 0.46, stance_hip_target: -0.45, stance_hip_kp: 5.5,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
+  - {speed: 0.74, stance_hip_target: -0.60, stance_hip_kp: 7.5,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
+  - {speed: 1.08, stance_hip_target: -0.75, stance_hip_kp: 9.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
+  - {speed: 1.48, stance_hip_target: -0.90, stance_hip_kp: 11.0, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
+  - {speed: 1.85, stance_hip_target: -1.00, stance_hip_kp: 13.0, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
+  - {speed: 2.26, stance_hip_target: -1.05, stance_hip_kp: 15.0, s: 1.45, stance_length_kp: 2000, swing_length_target: 0.106}
+  - {speed: 2.70, stance_hip_target: -1.10, stance_hip_kp: 17.0, s: 1.45, stance_length_kp: 2500, swing_length_target: 0.095}
 physics:
   timestep: 0.001
   solver_iterations: 50

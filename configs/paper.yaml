@@ -10,7 +10,7 @@ sweep:
   # constant speeds: the speed_map's calibration points plus 1.2-1.4 m/s, where the canters live
   # ("the canters only emerged over a small range of speeds"), both models, six initial CPG states
   - grid:
-      speed: [0.23, 0.46, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.14, 2.43, 2.72]
+      speed: [0.23, 0.46, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]
       feedback.k2: [0.0, 0.07]
       seed: [0, 1, 2, 3, 4, 5]
   # the initial posture instead of the seed: nose up / nose down at the start, slow speeds
@@ -20,7 +20,7 @@ sweep:
       initial.pitch: [-0.08, 0.08]
   # more initial CPG states where left/right leads are chosen (canters, gallops)
   - grid:
-      speed: [1.3, 1.4, 2.14, 2.43, 2.72]
+      speed: [1.3, 1.4, 2.1, 2.4, 2.7]
       feedback.k2: [0.0, 0.07]
       seed: [6, 7, 8, 9, 10, 11]
   # the paper's ramps at +-0.14 m/s^2 (10 s held at the start speed, ~10 s at the end)
@@ -28,20 +28,20 @@ sweep:
     grid:
       feedback.k2: [0.0, 0.07]
       speed:
-        - {start: 0.23, end: 2.72, accel: 0.14, hold: 10}
-        - {start: 2.72, end: 0.23, accel: 0.14, hold: 10}
+        - {start: 0.23, end: 2.7, accel: 0.14, hold: 10}
+        - {start: 2.7, end: 0.23, accel: 0.14, hold: 10}
   # a second initial state, and slower ramps (0.05 m/s^2: the paper saw canters longer when slower)
   - set: {duration: 39}
     grid:
       feedback.k2: [0.07]
       seed: [1]
       speed:
-        - {start: 0.23, end: 2.72, accel: 0.14, hold: 10}
-        - {start: 2.72, end: 0.23, accel: 0.14, hold: 10}
+        - {start: 0.23, end: 2.7, accel: 0.14, hold: 10}
+        - {start: 2.7, end: 0.23, accel: 0.14, hold: 10}
   - set: {duration: 73}
     grid:
       feedback.k2: [0.07]
       seed: [0, 1]
       speed:
-        - {start: 0.23, end: 2.72, accel: 0.05, hold: 10}
-        - {start: 2.72, end: 0.23, accel: 0.05, hold: 10}
+        - {start: 0.23, end: 2.7, accel: 0.05, hold: 10}
+        - {start: 2.7, end: 0.23, accel: 0.05, hold: 10}

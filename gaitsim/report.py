@@ -227,6 +227,13 @@ def _example_window(traces: dict, attrs: dict, gait: str, n_strides: int = 4):
     return None
 
 
+def typical_episode(cand: pd.DataFrame) -> pd.Series:
+    """The example of a gait: the purest steady episode, then the one nearest the gait's median speed."""
+    purity = cand.gait_strides / cand.strides.clip(lower=1)
+    off = (cand.speed - cand.speed.median()).abs()
+    return cand.assign(_p=-purity, _o=off).sort_values(["_p", "_o", "file"]).iloc[0]
+
+
 def build_report(name: str, out: str | Path) -> Path:
     from gaitsim import figures
 
@@ -251,7 +258,7 @@ def build_report(name: str, out: str | Path) -> Path:
         cand = fb[(fb.gait == g) & fb.steady.astype(bool)]
         if cand.empty:
             continue
-        best = cand.iloc[0]
+        best = typical_episode(cand)
         traces, attrs = read_episode(out / best.file)
         win = _example_window(traces, attrs, g)
         if win:

@@ -12,6 +12,12 @@ import pandas as pd
 
 BASE = ["duration=15", "analysis.warmup=5"]
 MODEL = Path(__file__).resolve().parents[1] / "configs" / "model.yaml"
+# The speed path before the top-speed study (commit 6461829): only the stance hip target and gain
+# vary with speed, so cpg.s and the pd leg values set on the command line apply at every speed.
+HIP_ONLY_MAP = ("speed_map=[" + ", ".join(
+    f"{{speed: {v}, stance_hip_target: {t}, stance_hip_kp: {k}}}" for v, t, k in [
+        (0.23, -0.30, 4.0), (0.46, -0.45, 5.5), (0.74, -0.60, 7.5), (1.08, -0.75, 9.0), (1.48, -0.90, 11.0),
+        (1.85, -1.00, 13.0), (2.14, -1.05, 15.0), (2.43, -1.10, 17.0), (2.72, -1.15, 19.0)]) + "]")
 COLS = ["ov", "status", "speed", "stride_period", "duty_factor", "flight_fraction", "lag1", "lag2",
         "rf_phase", "gait", "steady", "pitch_mean", "pitch_amplitude", "leg_body", "tilt_pair1", "tilt_pair2",
         "gait_counts"]

@@ -52,13 +52,25 @@ def test_every_speed_parameter_reaches_the_controller():
     from tests.conftest import ROOT
     model = ROOT / "configs" / "model.yaml"
     base = control_params(load_config(model, ["speed=1.0"]), 1.0)
-    for key, field in [("cpg.s=2.0", "s"), ("cpg.tr=0.06", "tr"), ("pd.stance.length_kp=1800", "st_len_kp"),
-                       ("pd.swing.length_target=0.1", "sw_len"), ("pd.swing.length_kp=1500", "sw_len_kp"),
+    for key, field in [("cpg.tr=0.06", "tr"), ("pd.swing.length_kp=1500", "sw_len_kp"),
                        ("feedback.k2=0.01", "k2"), ("feedback.k1=2", "k1")]:
         p = control_params(load_config(model, ["speed=1.0", key]), 1.0)
         assert getattr(p, field) != getattr(base, field), key
-    shadowed = control_params(load_config(model, ["speed=1.0", "pd.stance.hip_kp=99"]), 1.0)
-    assert shadowed.st_hip_kp == base.st_hip_kp  # the speed_map gives stance_hip_kp
+    for key, field in [("pd.stance.hip_kp=99", "st_hip_kp"), ("cpg.s=2.0", "s"),
+                       ("pd.stance.length_kp=1800", "st_len_kp"), ("pd.swing.length_target=0.1", "sw_len")]:
+        shadowed = control_params(load_config(model, ["speed=1.0", key]), 1.0)
+        assert getattr(shadowed, field) == getattr(base, field), key  # the speed_map gives it
+
+
+def test_shipped_speed_path_changes_the_top_only():
+    """Up to 1.85 m/s only the stance hip target and gain vary; above, s falls, the stance leg stiffens."""
+    from gaitsim.config import load_config
+    from tests.conftest import ROOT
+    model = ROOT / "configs" / "model.yaml"
+    slow, mid, top = (control_params(load_config(model, [f"speed={v}"]), v) for v in (0.23, 1.85, 2.7))
+    assert (slow.s, slow.st_len_kp, slow.sw_len) == (mid.s, mid.st_len_kp, mid.sw_len)
+    assert top.s < mid.s and top.st_len_kp > mid.st_len_kp and top.sw_len < mid.sw_len
+    assert slow.tr == mid.tr == top.tr and slow.sw_len_kp == top.sw_len_kp
 
 
 def test_speed_map_points_must_agree_on_parameters():

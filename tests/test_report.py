@@ -55,3 +55,11 @@ def test_report_of_ramps_only(tmp_path):
     assert summary.ramp.all()
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
     assert (out / "report.md").stat().st_size > 0 and not (out / "fig_gait_vs_speed.png").exists()
+
+
+def test_gait_example_is_the_purest_then_most_typical_episode():
+    from gaitsim.report import typical_episode
+    cand = pd.DataFrame({"file": ["a.h5", "b.h5", "c.h5", "d.h5"], "speed": [0.4, 1.1, 1.4, 1.0],
+                         "strides": [60, 60, 60, 60], "gait_strides": [60, 60, 60, 50]})
+    assert typical_episode(cand).file == "b.h5"          # pure, and nearest the median speed (1.05)
+    assert typical_episode(cand.iloc[[0, 3]]).file == "a.h5"   # purity first

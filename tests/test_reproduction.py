@@ -60,7 +60,7 @@ def test_medium_speed_trots_with_load_feedback():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("speed", [0.23, 0.46, 1.08, 1.85, 2.43])
+@pytest.mark.parametrize("speed", [0.23, 0.46, 1.08, 1.85, 2.4, 2.7])
 def test_no_feedback_always_trots(speed):
     for seed in range(4):
         row = gait(f"speed={speed}", "feedback.k2=0", f"seed={seed}", "duration=20")
@@ -86,3 +86,20 @@ def test_both_canter_leads_at_the_same_parameters():
     rows = [gait("speed=1.4", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in range(6, 12)]
     steady = {r["gait"] for r in rows if r["steady"]}
     assert {"R-canter", "L-canter"} <= steady, steady
+
+
+@pytest.mark.slow
+def test_gallop_holds_near_the_top_speed():
+    """At 2.4 m/s target (about 2.38 m/s measured) every seed gallops: no return to canters or trot."""
+    rows = [gait("speed=2.4", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in range(4)]
+    assert all(r["gait"] in ("RT-gallop", "LT-gallop") and r["steady"] for r in rows), [r["gait"] for r in rows]
+    assert min(r["speed"] for r in rows) > 2.3
+
+
+@pytest.mark.slow
+def test_both_unusual_canters_at_the_top_speed():
+    """At 2.7 m/s the paper's two unusual canters appear beside gallops, by seed, at identical parameters."""
+    rows = [gait("speed=2.7", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in range(6)]
+    steady = {r["gait"] for r in rows if r["steady"]}
+    assert {"U-canter-1", "U-canter-2"} <= steady, steady
+    assert all(r["flight_fraction"] > 0.3 for r in rows)   # running, not walking
