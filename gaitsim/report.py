@@ -23,7 +23,7 @@ from gaitsim.analysis.events import rising_edges
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
-from gaitsim.analysis.tilt import stride_tilts
+from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
 
 
@@ -118,6 +118,37 @@ def window_sensitivity(st: pd.DataFrame) -> str:
                 agree = ((d._lag.to_numpy() > 0) == (col < 0))[ok]
                 cells.append(f"{100 * agree.mean():.0f}%" if ok.any() else "-")
         lines.append(f"| {g} | {len(d)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+TILT_THRESHOLDS = (0.0025, 0.005, 0.01, 0.02)  # rad: the level band's half-width, for the sensitivity table
+
+
+def threshold_sensitivity(st: pd.DataFrame, fb: pd.DataFrame, thresholds=TILT_THRESHOLDS) -> str:
+    """How the rule's agreement depends on the tilt level threshold (a reading aid, not a re-tuning).
+
+    Strides: every stride of a constant-speed k2 > 0 episode, re-labelled from its late-stance
+    pitch. Episodes: the steady ones of ``fb``, tilt = most common over the strides that carry the
+    episode's gait, as in the episode table (so the configured threshold's row repeats its share)."""
+    if st.empty or fb.empty:
+        return "(no strides)\n"
+    steady = set(fb[fb.steady.astype(bool)].file)
+    lines = ["| level threshold [rad] | steady episodes agreeing | strides agreeing |", "|---|---|---|"]
+    for th in thresholds:
+        t1 = [tilt_state(v, th) for v in st.pitch_pair1]
+        t2 = [tilt_state(v, th) for v in st.pitch_pair2]
+        d = st.assign(t1=t1, t2=t2)
+        known = d.t1.isin(STATES) & d.t2.isin(STATES)
+        hit = sum(GAIT_TABLE[(a, b)] == g for a, b, g in zip(d.t1[known], d.t2[known], d.gait[known]))
+        ep_ok = ep_n = 0
+        for f, e in d[d.file.isin(steady) & (d.gait == d.episode_gait)].groupby("file", sort=False):
+            m1 = Counter(x for x in e.t1 if x != "none").most_common(1)
+            m2 = Counter(x for x in e.t2 if x != "none").most_common(1)
+            if m1 and m2:
+                ep_n += 1
+                ep_ok += GAIT_TABLE[(m1[0][0], m2[0][0])] == e.episode_gait.iloc[0]
+        lines.append(f"| {th:g} ({np.degrees(th):.2f} deg) | {ep_ok}/{ep_n} ({100 * ep_ok / max(1, ep_n):.0f}%) | "
+                     f"{hit}/{int(known.sum())} ({100 * hit / max(1, int(known.sum())):.0f}%) |")
     return "\n".join(lines) + "\n"
 
 
@@ -274,10 +305,13 @@ def build_report(name: str, out: str | Path) -> Path:
     table_ep = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
     table_st = stride_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     sens = window_sensitivity(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
+    thr = threshold_sensitivity(st[st.k2 > 0], fb) if not st.empty else "(no strides)\n"
     (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
                                        "\n## Strides\n\n" + table_st +
-                                       "\n## Which window of the stance explains the lag\n\n" + sens)
+                                       "\n## Which window of the stance explains the lag\n\n" + sens +
+                                       "\n## The level threshold (sensitivity; the tables above use the "
+                                       "configured one)\n\n" + thr)
     stats = gait_stats(df)
     (out / "gait_stats.md").write_text(stats)
     seq = ramp_sequences(ramps)
@@ -295,6 +329,7 @@ def build_report(name: str, out: str | Path) -> Path:
               "## Ramps (gait by stride; runs shorter than 3 strides shown as 'mixed')", "", seq,
               "## The 3x3 table", "", table_ep, "### By stride", "", table_st,
               "### Which part of the pair's stance explains the lag (sign agreement)", "", sens,
+              "### The rule's agreement against the tilt level threshold", "", thr,
               f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "
               f"{a.late_stance:.0%} of each pair's stance, level if |pitch| < {a.tilt_threshold} rad "
               f"(see docs/analysis.md).", "",

@@ -28,7 +28,11 @@ def test_tiny_paper_sweep_builds_the_report(tmp_path):
     for name in ("report.md", "tilt_table.md", "gait_stats.md", "ramps.md", "fig_gait_vs_speed.png",
                  "fig_pitch_amplitude.png", "fig_ramp_k2-0p07_accel_a0p5_s0.png"):
         assert (out / name).stat().st_size > 0, name
-    assert "rule:" in (out / "tilt_table.md").read_text()
+    table = (out / "tilt_table.md").read_text()
+    assert "rule:" in table
+    # the threshold-sensitivity row at the configured threshold (0.005 rad) repeats the episode share
+    share = table.split("predicts from the measured tilts: ")[1].split(".")[0]
+    assert f"| 0.005 (0.29 deg) | {share} |" in table, share
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
     assert (out / "fig_gait_vs_speed.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
