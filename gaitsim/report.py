@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from gaitsim.analysis.events import rising_edges
+from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
@@ -68,7 +68,7 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
                           "timeline": gait_timeline(traces, attrs, a)})
         elif s.get("status") == "ok":
             time = traces["time"]
-            st = strides(rising_edges(traces["legs/swing"], time), a.level_threshold, t_from=a.warmup)
+            st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
             windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
             chosen = windows.get(a.late_stance) or stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
             for i, (s_, tl) in enumerate(zip(st, chosen)):
@@ -251,7 +251,7 @@ def ramp_figure_name(r: dict) -> str:
 def _example_window(traces: dict, attrs: dict, gait: str, n_strides: int = 4):
     """Start and end of the first run of n_strides strides of ``gait`` after the warm-up."""
     a = _analysis_config(attrs)
-    st = strides(rising_edges(traces["legs/swing"], traces["time"]), a.level_threshold, t_from=a.warmup)
+    st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
     for i in range(len(st) - n_strides):
         if all(s.gait == gait for s in st[i:i + n_strides]):
             return st[i].start, st[i + n_strides - 1].start + st[i + n_strides - 1].period

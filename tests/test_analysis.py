@@ -125,3 +125,16 @@ def test_leg_body_rhythm_from_pitch_harmonics(k, rhythm):
     a1, a2 = pitch_harmonics(tr["time"], tr["body/pitch"], st)
     assert (a1 if k == 1 else a2) == pytest.approx(0.03, rel=0.05)
     assert leg_body_rhythm(a1, a2) == rhythm
+
+
+def test_swing_onsets_are_refined_below_the_record_step():
+    """A flexor output rising linearly from 0 at t_on gives t_on back, not the next 2 ms sample."""
+    from gaitsim.analysis.events import swing_onsets
+    t = np.arange(0, 1.0, 0.002)
+    t_on = np.array([0.1013, 0.2507, 0.4019, 0.6001])           # between samples
+    yf = np.stack([np.clip(30.0 * (t - x), 0, None) * (t < x + 0.1) for x in t_on], axis=1)
+    tr = {"time": t, "legs/swing": yf > 0, "cpg/flexor": yf}
+    got = np.array([o[0] for o in swing_onsets(tr)])
+    assert np.allclose(got, t_on, atol=1e-9)
+    coarse = np.array([o[0] for o in swing_onsets({"time": t, "legs/swing": yf > 0})])  # no flexor trace
+    assert np.all(coarse > t_on) and np.all(coarse - t_on < 0.002 + 1e-12)

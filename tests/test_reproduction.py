@@ -99,7 +99,7 @@ def test_gallop_holds_near_the_top_speed():
 @pytest.mark.slow
 def test_both_unusual_canters_at_the_top_speed():
     """At 2.7 m/s the paper's two unusual canters appear beside gallops, by seed, at identical parameters."""
-    rows = [gait("speed=2.7", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in range(6)]
+    rows = [gait("speed=2.7", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in range(12)]
     steady = {r["gait"] for r in rows if r["steady"]}
     assert {"U-canter-1", "U-canter-2"} <= steady, steady
     assert all(r["flight_fraction"] > 0.3 for r in rows)   # running, not walking

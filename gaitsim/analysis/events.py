@@ -14,6 +14,34 @@ def rising_edges(flags: np.ndarray, time: np.ndarray) -> list[np.ndarray]:
     return out
 
 
+def swing_onsets(traces: dict) -> list[np.ndarray]:
+    """Per leg: the times the CPG's swing phase starts (flexor output y_f turning positive).
+
+    The record's swing flag is sampled at the record rate (2 ms by default: about 0.01 of a fast
+    stride, a step that would move a lag across the 0.05 level threshold). The onset is refined
+    below one sample by extending the flexor's rise over its first two positive samples back to
+    zero (y_f rises smoothly from 0 at the onset), kept inside the sample interval where the flag
+    turned. Without ``cpg/flexor`` the sampled flag's edges are returned."""
+    time, swing = traces["time"], np.asarray(traces["legs/swing"], dtype=bool)
+    coarse = rising_edges(swing, time)
+    yf = traces.get("cpg/flexor")
+    if yf is None or len(time) < 3:
+        return coarse
+    yf = np.asarray(yf)
+    out = []
+    for j in range(swing.shape[1]):
+        idx = np.flatnonzero(~swing[:-1, j] & swing[1:, j]) + 1
+        t_on = time[idx].astype(float)
+        ok = idx + 1 < len(time)
+        i = idx[ok]
+        dt = time[i] - time[i - 1]
+        slope = (yf[i + 1, j] - yf[i, j]) / (time[i + 1] - time[i])
+        back = np.where(slope > 0, yf[i, j] / np.where(slope > 0, slope, 1.0), 0.0)
+        t_on[ok] = time[i] - np.clip(back, 0.0, dt)
+        out.append(t_on)
+    return out
+
+
 def falling_edges(flags: np.ndarray, time: np.ndarray) -> list[np.ndarray]:
     return rising_edges(~np.asarray(flags, dtype=bool), time)
 

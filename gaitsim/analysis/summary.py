@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from gaitsim.analysis.events import rising_edges
+from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.gaits import episode_gait, strides
 from gaitsim.analysis.tilt import stride_tilts
 from gaitsim.config import AnalysisConfig
@@ -76,7 +76,7 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     t = time[sel]
     x = traces["body/x"][sel]
     row["speed"] = float((x[-1] - x[0]) / (t[-1] - t[0]))
-    st = strides(rising_edges(traces["legs/swing"], time), a.level_threshold, t_from=a.warmup)
+    st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
     row["strides"] = len(st)
     if len(st) < 2:
         row.update(gait="none", steady=False)
@@ -124,7 +124,7 @@ def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = N
     ramp's first speeds matter."""
     a = analysis or _analysis_config(attrs)
     time = traces["time"]
-    onsets = rising_edges(traces["legs/swing"], time)
+    onsets = swing_onsets(traces)
     try:
         t_from = float(yaml.safe_load(attrs["config"])["initial"].get("startup", 0.0))
     except Exception:
