@@ -1,6 +1,7 @@
 """Tuning helper: run a list of override sets in parallel and print summary rows.
 
     python studies/quick.py 'speed=1.1 feedback.k2=0' 'pd.stance.hip_target=-0.6'
+    python studies/quick.py '@hip-only-map speed=2.72 cpg.s=1.5'   # on the earlier speed path
 """
 from __future__ import annotations
 
@@ -33,7 +34,8 @@ def run_overrides(overrides: list[str], config=MODEL) -> dict:
 
 
 def one(ov: str) -> dict:
-    parts = ov.split()
+    # "@hip-only-map" stands for HIP_ONLY_MAP (it has spaces, so it cannot be typed in one word)
+    parts = [HIP_ONLY_MAP if p == "@hip-only-map" else p for p in ov.split()]
     cfgfile = MODEL
     if parts and parts[0].endswith(".yaml"):
         cfgfile, parts = parts[0], parts[1:]

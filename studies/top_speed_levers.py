@@ -46,12 +46,12 @@ GRIDS = {
     "low": _grid([0.23, 0.46, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48], [1.45], [1500], [0.117], [1860],
                  [(0.07, [0, 1, 2, 3, 4, 5]), (0.0, [0])]),
 }
-LEVERS = ["speed", "cpg.s", "pd.stance.length_kp", "pd.swing.length_target", "pd.swing.length_kp", "feedback.k2"]
+LEVERS = ["target", "cpg.s", "pd.stance.length_kp", "pd.swing.length_target", "pd.swing.length_kp", "feedback.k2"]
 
 
 def one(job: dict) -> dict:
     row = run_overrides([HIP_ONLY_MAP] + [f"{k}={v}" for k, v in job.items()] + ["duration=20"])
-    row.update(job)
+    row.update({("target" if k == "speed" else k): v for k, v in job.items()})  # "speed" is the measured one
     return row
 
 
@@ -74,4 +74,4 @@ if __name__ == "__main__":
     if args.csv:
         df.to_csv(args.csv, index=False)
     pd.set_option("display.width", 250, "display.max_rows", 500, "display.max_colwidth", 120)
-    print(seeds_side_by_side(df).to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+    print(seeds_side_by_side(df).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
