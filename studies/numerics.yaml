@@ -1,0 +1,16 @@
+# Are the gaits physics or numerics? The same episodes with a halved time step and doubled
+# solver iterations (the CPG is integrated at the physics step, so the step halves for it too).
+#   gaitsim sweep studies/numerics.yaml   -> results/numerics/ (about 3 min on 2 cores)
+# Result in docs/reproduction.md, section 2 (numerical settings).
+base: ../configs/model.yaml
+report: paper
+duration: 20
+analysis:
+  warmup: 5
+sweep:
+  grid:
+    speed: [0.23, 1.08, 1.4, 1.85, 2.4, 2.7]
+    feedback.k2: [0.07]
+    seed: [0, 1, 2, 3]
+    physics.timestep: [0.001, 0.0005]
+    physics.solver_iterations: [50, 100]
