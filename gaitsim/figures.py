@@ -134,7 +134,9 @@ def gait_vs_speed(df, path: Path) -> list[Path]:
         ax.set_xlabel("measured speed [m/s]")
         ax.set_title(f"k2 = {k2:g} /N", fontsize=10)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="lower right")
+        marks = [plt.Line2D([], [], ls="", marker=m, color="0.4") for m in ("o", "x")]
+        # neutral markers (the points are coloured by gait); the top-left corner is empty in both panels
+        ax.legend(marks, ["steady", "not steady (longest run shown)"], fontsize=7, loc="upper left")
     fig.tight_layout()
     return save(fig, path)
 
