@@ -121,6 +121,13 @@ def window_sensitivity(st: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _rule_agreement(tilt1: pd.Series, tilt2: pd.Series, gait: pd.Series) -> tuple[int, int]:
+    """(strides whose gait is the rule's for their two tilts, strides with both tilts measured)."""
+    known = tilt1.isin(STATES) & tilt2.isin(STATES)
+    hit = sum(GAIT_TABLE[(a, b)] == g for a, b, g in zip(tilt1[known], tilt2[known], gait[known]))
+    return int(hit), int(known.sum())
+
+
 TILT_THRESHOLDS = (0.0025, 0.005, 0.01, 0.02)  # rad: the level band's half-width, for the sensitivity table
 
 
@@ -138,8 +145,7 @@ def threshold_sensitivity(st: pd.DataFrame, fb: pd.DataFrame, thresholds=TILT_TH
         t1 = [tilt_state(v, th) for v in st.pitch_pair1]
         t2 = [tilt_state(v, th) for v in st.pitch_pair2]
         d = st.assign(t1=t1, t2=t2)
-        known = d.t1.isin(STATES) & d.t2.isin(STATES)
-        hit = sum(GAIT_TABLE[(a, b)] == g for a, b, g in zip(d.t1[known], d.t2[known], d.gait[known]))
+        hit, n_known = _rule_agreement(d.t1, d.t2, d.gait)
         ep_ok = ep_n = 0
         for f, e in d[d.file.isin(steady) & (d.gait == d.episode_gait)].groupby("file", sort=False):
             m1 = Counter(x for x in e.t1 if x != "none").most_common(1)
@@ -148,7 +154,7 @@ def threshold_sensitivity(st: pd.DataFrame, fb: pd.DataFrame, thresholds=TILT_TH
                 ep_n += 1
                 ep_ok += GAIT_TABLE[(m1[0][0], m2[0][0])] == e.episode_gait.iloc[0]
         lines.append(f"| {th:g} ({np.degrees(th):.2f} deg) | {ep_ok}/{ep_n} ({100 * ep_ok / max(1, ep_n):.0f}%) | "
-                     f"{hit}/{int(known.sum())} ({100 * hit / max(1, int(known.sum())):.0f}%) |")
+                     f"{hit}/{n_known} ({100 * hit / max(1, n_known):.0f}%) |")
     return "\n".join(lines) + "\n"
 
 
@@ -192,10 +198,9 @@ def stride_table(st: pd.DataFrame) -> str:
             top = ", ".join(f"{g} {k}" for g, k in Counter(c.gait).most_common(3))
             cells.append(f"rule: **{pred}**; {hit}/{n} agree; seen: {top or '-'}")
         lines.append(f"| 1st {t1} | " + " | ".join(cells) + " |")
-    ok = st.tilt_pair1.isin(STATES) & st.tilt_pair2.isin(STATES)
-    agree = sum(GAIT_TABLE[(a, b)] == g for a, b, g in zip(st.tilt_pair1[ok], st.tilt_pair2[ok], st.gait[ok]))
+    agree, n_known = _rule_agreement(st.tilt_pair1, st.tilt_pair2, st.gait)
     lines += ["", f"Strides whose gait is the one the rule predicts from the measured tilts: "
-                  f"{agree}/{int(ok.sum())} ({100 * agree / max(1, int(ok.sum())):.0f}%)."]
+                  f"{agree}/{n_known} ({100 * agree / max(1, n_known):.0f}%)."]
     # the mechanism itself: does the sign of each pair's lag follow the sign of its load difference?
     for pair, lag in (("pair1", "lag1"), ("pair2", "lag2")):
         x = st[np.isfinite(st[lag]) & np.isfinite(st[f"load_diff_{pair}"]) & (st[lag].abs() >= 0.05)]

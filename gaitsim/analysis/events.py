@@ -4,14 +4,15 @@ from __future__ import annotations
 import numpy as np
 
 
+def _rising_index(flags: np.ndarray) -> list[np.ndarray]:
+    """Per column of a (T, n) boolean array: the sample indices where it turns False -> True."""
+    f = np.asarray(flags, dtype=bool)
+    return [np.flatnonzero(~f[:-1, j] & f[1:, j]) + 1 for j in range(f.shape[1])]
+
+
 def rising_edges(flags: np.ndarray, time: np.ndarray) -> list[np.ndarray]:
     """Per column of a (T, 4) boolean array: times where it turns False -> True."""
-    f = np.asarray(flags, dtype=bool)
-    out = []
-    for j in range(f.shape[1]):
-        idx = np.flatnonzero(~f[:-1, j] & f[1:, j]) + 1
-        out.append(time[idx])
-    return out
+    return [time[idx] for idx in _rising_index(flags)]
 
 
 def swing_onsets(traces: dict) -> list[np.ndarray]:
@@ -22,15 +23,12 @@ def swing_onsets(traces: dict) -> list[np.ndarray]:
     below one sample by extending the flexor's rise over its first two positive samples back to
     zero (y_f rises smoothly from 0 at the onset), kept inside the sample interval where the flag
     turned. Without ``cpg/flexor`` the sampled flag's edges are returned."""
-    time, swing = traces["time"], np.asarray(traces["legs/swing"], dtype=bool)
-    coarse = rising_edges(swing, time)
-    yf = traces.get("cpg/flexor")
+    time, yf = traces["time"], traces.get("cpg/flexor")
     if yf is None or len(time) < 3:
-        return coarse
+        return rising_edges(traces["legs/swing"], time)
     yf = np.asarray(yf)
     out = []
-    for j in range(swing.shape[1]):
-        idx = np.flatnonzero(~swing[:-1, j] & swing[1:, j]) + 1
+    for j, idx in enumerate(_rising_index(traces["legs/swing"])):
         t_on = time[idx].astype(float)
         ok = idx + 1 < len(time)
         i = idx[ok]
