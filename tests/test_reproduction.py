@@ -103,3 +103,39 @@ def test_both_unusual_canters_at_the_top_speed():
     steady = {r["gait"] for r in rows if r["steady"]}
     assert {"U-canter-1", "U-canter-2"} <= steady, steady
     assert all(r["flight_fraction"] > 0.3 for r in rows)   # running, not walking
+
+
+def _families(overrides) -> list[str]:
+    """A ramp's gait families in order: runs of >= 3 strides, walk/canter/gallop leads merged."""
+    from gaitsim.analysis.summary import gait_timeline
+    r = run_episode(load_config(MODEL, overrides))
+    assert r.status == "ok", r.reason
+    fam = {"LS-walk": "walk", "DS-walk": "walk", "R-canter": "canter", "L-canter": "canter",
+           "RT-gallop": "gallop", "LT-gallop": "gallop", "trot": "trot"}
+    runs = []
+    for s in gait_timeline(r.traces, r.attrs()):
+        if runs and runs[-1][0] == s["gait"]:
+            runs[-1][1] += 1
+        else:
+            runs.append([s["gait"], 1])
+    out = []
+    for g, n in runs:
+        f = fam.get(g)
+        if n >= 3 and f and (not out or out[-1] != f):
+            out.append(f)
+    return out
+
+
+def _in_order(seq: list[str], wanted: list[str]) -> bool:
+    it = iter(seq)
+    return all(any(x == w for x in it) for w in wanted)
+
+
+@pytest.mark.slow
+def test_slow_ramps_go_through_the_paper_sequence():
+    """0.05 m/s^2 (seed 1): accelerating walk -> trot -> canter -> gallop, decelerating the reverse."""
+    up = _families(["speed={start: 0.23, end: 2.7, accel: 0.05, hold: 10}", "duration=73", "seed=1"])
+    down = _families(["speed={start: 2.7, end: 0.23, accel: 0.05, hold: 10}", "duration=73", "seed=1"])
+    assert _in_order(up, ["walk", "trot", "canter", "gallop"]), up
+    assert _in_order(down, ["gallop", "canter", "trot", "walk"]), down
+    assert up[0] == "walk" and down[-1] == "walk"
