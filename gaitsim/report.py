@@ -21,7 +21,7 @@ import yaml
 
 from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
-from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize
+from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize, timeline_runs
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
@@ -219,12 +219,7 @@ def _ended(ramp: dict) -> str:
 def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
     lines = []
     for r in sorted(ramps, key=lambda r: (r["k2"], r["ramp_kind"], -r["ramp_accel"], r["seed"])):
-        seq = []
-        for s in r["timeline"]:
-            if seq and seq[-1][0] == s["gait"]:
-                seq[-1][2], seq[-1][3] = s["speed_target"], seq[-1][3] + 1
-            else:
-                seq.append([s["gait"], s["speed_target"], s["speed_target"], 1])
+        seq = timeline_runs(r["timeline"])
         merged = []  # runs shorter than min_strides become "mixed"; consecutive mixed runs merge
         for x in seq:
             x = list(x) if x[3] >= min_strides else ["mixed", x[1], x[2], x[3]]

@@ -107,19 +107,13 @@ def test_both_unusual_canters_at_the_top_speed():
 
 def _families(overrides) -> list[str]:
     """A ramp's gait families in order: runs of >= 3 strides, walk/canter/gallop leads merged."""
-    from gaitsim.analysis.summary import gait_timeline
+    from gaitsim.analysis.summary import gait_timeline, timeline_runs
     r = run_episode(load_config(MODEL, overrides))
     assert r.status == "ok", r.reason
     fam = {"LS-walk": "walk", "DS-walk": "walk", "R-canter": "canter", "L-canter": "canter",
            "RT-gallop": "gallop", "LT-gallop": "gallop", "trot": "trot"}
-    runs = []
-    for s in gait_timeline(r.traces, r.attrs()):
-        if runs and runs[-1][0] == s["gait"]:
-            runs[-1][1] += 1
-        else:
-            runs.append([s["gait"], 1])
     out = []
-    for g, n in runs:
+    for g, _, _, n in timeline_runs(gait_timeline(r.traces, r.attrs())):
         f = fam.get(g)
         if n >= 3 and f and (not out or out[-1] != f):
             out.append(f)

@@ -147,3 +147,14 @@ def classify_file(path: str | Path, analysis: AnalysisConfig | None = None) -> d
     row = summarize(traces, attrs, analysis)
     row["file"] = str(path)
     return row
+
+
+def timeline_runs(timeline: list[dict]) -> list[list]:
+    """Consecutive strides of one gait in a ``gait_timeline``: [gait, first target speed, last, strides]."""
+    runs: list[list] = []
+    for s in timeline:
+        if runs and runs[-1][0] == s["gait"]:
+            runs[-1][2], runs[-1][3] = s["speed_target"], runs[-1][3] + 1
+        else:
+            runs.append([s["gait"], s["speed_target"], s["speed_target"], 1])
+    return runs
