@@ -441,19 +441,37 @@ def parse_override(text: str) -> tuple[str, Any]:
     return key, value
 
 
+def _list_index(items: list, part: str, path: str, key: str, source: str) -> int:
+    """The position ``part`` names in the list at ``path`` (``speed_map.2.s``: point 2)."""
+    if not part.isdigit() or int(part) >= len(items):
+        raise ConfigError(f"{source}: key '{path}' is a list of {len(items)} items, so '{part}' in '{key}' "
+                          f"must be an index 0-{len(items) - 1}")
+    return int(part)
+
+
 def set_dotted(data: dict, key: str, value: Any, source: str = "--set") -> None:
+    """Set ``data[a][b]...`` for ``key = 'a.b...'``; a number selects a list item (``speed_map.0.s``)."""
     parts = key.split(".")
-    node = data
+    node: Any = data
     for i, part in enumerate(parts[:-1]):
+        path = ".".join(parts[:i + 1])
+        if isinstance(node, list):
+            node = node[_list_index(node, part, ".".join(parts[:i]), key, source)]
+            if not isinstance(node, dict):
+                raise ConfigError(f"{source}: key '{path}' is not a section, cannot set '{key}'")
+            continue
         child = node.get(part)
-        if child is None or not isinstance(child, dict):
+        if child is None or not isinstance(child, (dict, list)):
             if child is not None and part == "speed":
                 child = {}
             elif child is not None:
-                raise ConfigError(f"{source}: key '{'.'.join(parts[:i + 1])}' is not a section, cannot set '{key}'")
+                raise ConfigError(f"{source}: key '{path}' is not a section, cannot set '{key}'")
             node[part] = child = {}
         node = child
-    node[parts[-1]] = value
+    if isinstance(node, list):
+        node[_list_index(node, parts[-1], ".".join(parts[:-1]), key, source)] = value
+    else:
+        node[parts[-1]] = value
 
 
 def _duplicate_key(node: yaml.Node | None, prefix: str = "") -> str | None:

@@ -1,13 +1,17 @@
 # Study: does the tonic input s at the slow end decide the walk type? Constant speeds 0.23-1.08 m/s
 # (seeds 0-5) and the paper's decelerations (0.14 m/s^2 seeds 0-3, 0.05 m/s^2 seeds 0-1), k2 = 0.07.
 #   gaitsim sweep studies/slow_end_s.yaml   -> results/slow_end_s/ (about 2 min on 2 cores)
-base: slow_end_s_model.yaml
+# The shipped model with s = 1.45 instead of 1.71 at the slowest speed-map point (1.55 was also run:
+# --set speed_map.0.s=1.55).
+base: ../configs/model.yaml
 report: paper
 duration: 20
 analysis:
   warmup: 5
 sweep:
-- grid:
+- set:
+    speed_map.0.s: 1.45
+  grid:
     speed:
     - 0.23
     - 0.35
@@ -24,6 +28,7 @@ sweep:
     - 4
     - 5
 - set:
+    speed_map.0.s: 1.45
     duration: 39
   grid:
     feedback.k2:
@@ -39,6 +44,7 @@ sweep:
       accel: 0.14
       hold: 10
 - set:
+    speed_map.0.s: 1.45
     duration: 73
   grid:
     feedback.k2:

@@ -97,6 +97,11 @@ CONFIG_CASES = [
      ["--set 'physics.timestep=0.5': key 'physics.timestep': expected a value <= 0.01"]),
     ("set-not-a-section", MINI, ["--set", "duration.x=1"],
      ["--set 'duration.x=1': key 'duration' is not a section, cannot set 'duration.x'"]),
+    ("set-speed-map-index", MINI + SPEED_MAP, ["--set", "speed_map.2.s=1.6"],
+     ["--set 'speed_map.2.s=1.6': key 'speed_map' is a list of 2 items, so '2' in 'speed_map.2.s' "
+      "must be an index 0-1"]),
+    ("set-speed-map-value", MINI + SPEED_MAP, ["--set", "speed_map.1.stance_length_kp=-1"],
+     ["--set 'speed_map.1.stance_length_kp=-1': key 'speed_map.1.stance_length_kp': expected a value >= 0"]),
     ("set-urdf-missing", MINI, ["--set", "model.urdf=/nonexistent/q.urdf"],
      ["--set 'model.urdf=/nonexistent/q.urdf': key 'model.urdf': /nonexistent/q.urdf does not exist"]),
 ]
@@ -142,6 +147,13 @@ def test_overrides_do_not_change_the_callers_mapping():
     data = {"feedback": {"k2": 0.1}, "speed": {"start": 1.0, "end": 1.2, "accel": 0.1}}
     config_from_dict(data, overrides=["feedback.k2=0.2", "speed.end=1.1"])
     assert data == {"feedback": {"k2": 0.1}, "speed": {"start": 1.0, "end": 1.2, "accel": 0.1}}
+
+
+def test_set_reaches_one_speed_map_point():
+    data = {"speed_map": [{"speed": 0.5, "s": 1.5}, {"speed": 1.5, "s": 2.0}]}
+    cfg = config_from_dict(data, overrides=["speed_map.0.s=1.2"])
+    assert [p.s for p in cfg.speed_map] == [1.2, 2.0]
+    assert data["speed_map"][0]["s"] == 1.5, "the caller's mapping is left alone"
 
 
 @pytest.mark.parametrize("key, expected", [
