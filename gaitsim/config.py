@@ -50,6 +50,8 @@ class PDConfig(_Strict):
                              length_target=0.117, length_kp=1860.0, length_kd=40.0)
     stance: PhasePD = PhasePD(hip_target=-0.438, hip_kp=8.13, hip_kd=1.0,
                               length_target=0.190, length_kp=1970.0, length_kd=40.0)
+    hip_reference: Literal["torso", "vertical"] = Field(
+        "torso", description="hip angle the hip PD servoes: joint angle (torso) or leg angle from the vertical")
 
 
 class CPGConfig(_Strict):

@@ -50,7 +50,8 @@ class ControlParams(NamedTuple):
     k1: float
     k2: float
     theta0: float
-    hip_vertical: bool
+    hip_vertical: bool      # hip feedback uses the leg angle from the vertical
+    pd_vertical: bool       # hip PD servoes the leg angle from the vertical
     load_alpha: float       # low-pass factor per step (1 = raw load)
     sw_hip: float
     sw_hip_kp: float
@@ -96,6 +97,7 @@ def control_params(cfg: EpisodeConfig, speed: float) -> ControlParams:
     return ControlParams(
         weights=CPGWeights(c.ta, c.beta, c.a, c.b, c.c), s=sp["s"], tr=sp["tr"],
         k1=fb.k1, k2=fb.k2, theta0=fb.theta0, hip_vertical=fb.hip_reference == "vertical",
+        pd_vertical=cfg.pd.hip_reference == "vertical",
         load_alpha=1.0 if tau == 0 else dt / (tau + dt),
         sw_hip=sw.hip_target, sw_hip_kp=sw.hip_kp, sw_hip_kd=sw.hip_kd,
         sw_len=sp["swing_length_target"], sw_len_kp=sp["swing_length_kp"], sw_len_kd=sw.length_kd,
@@ -123,11 +125,14 @@ def control_step(state: ControllerState, sen: Sensors, p: ControlParams, dt: flo
     torques, forces, swing = [], [], []
     for i in range(4):
         sw = cpg.uf[i] > 0.0
+        hip, hip_rate = sen.hip[i], sen.hip_rate[i]
+        if p.pd_vertical:  # leg angle from the vertical (hip joint angle minus the nose-down pitch)
+            hip, hip_rate = hip - sen.pitch, hip_rate - sen.pitch_rate
         if sw:
-            tq = p.sw_hip_kp * (p.sw_hip - sen.hip[i]) - p.sw_hip_kd * sen.hip_rate[i]
+            tq = p.sw_hip_kp * (p.sw_hip - hip) - p.sw_hip_kd * hip_rate
             fk = p.sw_len_kp * (p.sw_len - sen.length[i]) - p.sw_len_kd * sen.length_rate[i]
         else:
-            tq = p.st_hip_kp * (p.st_hip - sen.hip[i]) - p.st_hip_kd * sen.hip_rate[i]
+            tq = p.st_hip_kp * (p.st_hip - hip) - p.st_hip_kd * hip_rate
             fk = p.st_len_kp * (p.st_len - sen.length[i]) - p.st_len_kd * sen.length_rate[i]
         torques.append(tq)
         forces.append(fk)

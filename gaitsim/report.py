@@ -164,7 +164,7 @@ def _fmt(v, digits=2):
 
 def gait_stats(df: pd.DataFrame) -> str:
     """Markdown: per steady gait (constant speed, k2 > 0), figures over the strides of that gait."""
-    d = df[(~df.ramp) & (df.k2 > 0) & df.steady.astype(bool)]
+    d = df[(~df.ramp) & (df.k2 > 0) & df.steady.astype(bool) & (df.status == "ok")]
     lines = ["| gait | episodes | seeds | speed range [m/s] | stride period [s] | duty factor | flight fraction "
              "| lag pair1 (RF/LH) | lag pair2 (LF/RH) | leg:body (episodes) | pitch 1x / 2x [deg] |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -252,7 +252,7 @@ def _example_window(traces: dict, attrs: dict, gait: str, n_strides: int = 4):
     """Start and end of the first run of n_strides strides of ``gait`` after the warm-up."""
     a = _analysis_config(attrs)
     st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
-    for i in range(len(st) - n_strides):
+    for i in range(len(st) - n_strides + 1):
         if all(s.gait == gait for s in st[i:i + n_strides]):
             return st[i].start, st[i + n_strides - 1].start + st[i + n_strides - 1].period
     return None

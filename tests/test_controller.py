@@ -38,6 +38,20 @@ def test_pd_follows_phase():
     assert all(f < 0 for f in cmd.knee_force)     # retract towards 0.117 m
 
 
+def test_hip_pd_reference_torso_or_vertical():
+    """The hip PD servoes the joint angle (default) or the leg angle from the vertical (hip - pitch)."""
+    stance = ControllerState(CPGState((1.0,) * 4, (-1.0,) * 4, (0.0,) * 4, (0.0,) * 4), (0.0,) * 4)
+    z4 = (0.0,) * 4
+    nose_down = Sensors(0.0, 0.2, 0.2, 0.0, 0.0, (-0.238,) * 4, z4, (0.19,) * 4, z4, (17.0,) * 4, (True,) * 4)
+    torques = {}
+    for ref in ("torso", "vertical"):
+        p = control_params(config_from_dict({"pd": {"hip_reference": ref}}), 1.1)
+        torques[ref] = control_step(stance, nose_down, p, 0.001)[1].hip_torque[0]
+    # joint angle -0.238 vs target -0.438: pull back; leg from the vertical -0.438: on target
+    assert torques["torso"] < -1.0
+    assert abs(torques["vertical"]) < 1e-9
+
+
 def test_speed_map_interpolates():
     from gaitsim.controller import speed_parameters
     pt = dict(s=1.0, tr=0.05, stance_hip_target=-0.4, stance_hip_kp=8, stance_length_kp=2000,

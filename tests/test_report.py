@@ -1,5 +1,6 @@
 """The paper report builds from a (tiny) sweep: tables and figures exist and say what they should."""
 import pandas as pd
+import pytest
 
 from gaitsim.sweep import run_sweep
 from tests.conftest import ROOT
@@ -67,3 +68,17 @@ def test_gait_example_is_the_purest_then_most_typical_episode():
                          "strides": [60, 60, 60, 60], "gait_strides": [60, 60, 60, 50]})
     assert typical_episode(cand).file == "b.h5"          # pure, and nearest the median speed (1.05)
     assert typical_episode(cand.iloc[[0, 3]]).file == "a.h5"   # purity first
+
+
+def test_gait_example_window_may_use_the_last_strides():
+    """An episode with exactly four strides of a gait after the warm-up still gives its example."""
+    from gaitsim.analysis import strides
+    from gaitsim.analysis.events import swing_onsets
+    from gaitsim.report import _example_window
+    from tests.test_analysis import IDEAL, synthetic_swing
+    t, sw = synthetic_swing(IDEAL["trot"], seconds=8.0)   # LF onsets at 5.4, 6.0, ..., 7.8 after 5 s
+    traces = {"time": t, "legs/swing": sw}
+    attrs = {"config": "analysis: {warmup: 5.0}"}
+    assert len(strides(swing_onsets(traces), 0.05, t_from=5.0)) == 4
+    assert _example_window(traces, attrs, "trot", n_strides=4) == pytest.approx((5.4, 7.8), abs=0.003)
+    assert _example_window(traces, attrs, "trot", n_strides=5) is None

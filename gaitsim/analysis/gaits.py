@@ -1,7 +1,7 @@
 """Gait names from the swing onsets of the four legs (the paper's nine classes).
 
 Lag of a diagonal pair = (hind swing onset - fore swing onset) / stride, the hind onset
-being the one nearest to the fore onset (so |lag| <= 0.5). Positive: the fore leg lifts first, which the paper's rule ties to the body
+being the one nearest to the fore onset (a lag beyond half a stride, from a missed onset, is NaN). Positive: the fore leg lifts first, which the paper's rule ties to the body
 tilted *up* over that pair (the hind leg is more loaded and held longer in stance);
 negative: tilted *down*; |lag| < level_threshold: level (in phase).
 
@@ -84,7 +84,8 @@ def strides(onsets: list[np.ndarray], level_threshold: float, t_from: float = 0.
     """Cut the record into strides at LF swing onsets and measure each pair's lag.
 
     The lag of a pair is taken between a fore-leg onset and the *nearest* hind-leg onset, so
-    it lies within half a stride by construction (no wrapping, no jump at a window edge).
+    no wrapping is needed and there is no jump at a window edge; a lag beyond half a stride (the
+    nearest onset belongs to another stride: an onset was missed) is NaN.
     """
     ref = onsets[LF][onsets[LF] >= t_from]
     out = []
