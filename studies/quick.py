@@ -44,6 +44,16 @@ def one(ov: str) -> dict:
     return row
 
 
+def seeds_side_by_side(df: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
+    """One row per setting (``keys``): each seed's gait ('~' = not steady, FELL), median speed and pitch."""
+    df = df.assign(g=df.gait.where(df.steady, "~" + df.gait.astype(str)).where(df.status == "ok", "FELL"))
+    return df.groupby(keys).apply(lambda x: pd.Series({
+        "gaits by seed": " ".join(x.sort_values("seed").g), "speed": x.speed.median(),
+        "pitch_amp_deg": 57.2958 * x.pitch_amplitude.median(),
+        "pitch_1x_deg": 57.2958 * x.pitch_1x.median(), "pitch_2x_deg": 57.2958 * x.pitch_2x.median()}),
+        include_groups=False).reset_index()
+
+
 def run_all(ovs: list[str]) -> pd.DataFrame:
     with get_context("spawn").Pool(2) as pool:
         rows = pool.map(one, ovs)

@@ -19,7 +19,7 @@ from multiprocessing import get_context
 import pandas as pd
 import yaml
 
-from quick import MODEL, run_overrides  # studies/ is the script's folder, hence on sys.path
+from quick import MODEL, run_overrides, seeds_side_by_side  # studies/ is the script's folder, hence on sys.path
 
 POINT = {p["speed"]: i for i, p in enumerate(yaml.safe_load(MODEL.read_text())["speed_map"])}
 PROBES = {
@@ -54,15 +54,6 @@ def one(job: dict) -> dict:
     return row
 
 
-def side_by_side(df: pd.DataFrame) -> pd.DataFrame:
-    """One row per setting: the gait of each seed ('~' = not steady), median speed and pitch harmonics."""
-    df = df.assign(g=df.gait.where(df.steady, "~" + df.gait.astype(str)).where(df.status == "ok", "FELL"))
-    return df.groupby(["target", "changes"]).apply(lambda x: pd.Series({
-        "gaits by seed": " ".join(x.sort_values("seed").g), "speed": x.speed.median(),
-        "pitch_1x_deg": 57.2958 * x.pitch_1x.median(), "pitch_2x_deg": 57.2958 * x.pitch_2x.median()}),
-        include_groups=False).reset_index()
-
-
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("grid", choices=sorted(PROBES))
@@ -74,4 +65,4 @@ if __name__ == "__main__":
     if args.csv:
         df.to_csv(args.csv, index=False)
     pd.set_option("display.width", 250, "display.max_rows", 500, "display.max_colwidth", 90)
-    print(side_by_side(df).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    print(seeds_side_by_side(df, ["target", "changes"]).to_string(index=False, float_format=lambda v: f"{v:.3f}"))

@@ -26,7 +26,7 @@ from multiprocessing import get_context
 
 import pandas as pd
 
-from quick import HIP_ONLY_MAP, run_overrides  # studies/ is the script's folder, hence on sys.path
+from quick import HIP_ONLY_MAP, run_overrides, seeds_side_by_side  # studies/ is the script's folder, hence on sys.path
 
 
 def _grid(speeds, s, stance_kp, swing_l, swing_kp, k2_seeds):
@@ -55,15 +55,6 @@ def one(job: dict) -> dict:
     return row
 
 
-def seeds_side_by_side(df: pd.DataFrame) -> pd.DataFrame:
-    """One row per lever setting: the gait of each seed ('~' = not steady), median speed and pitch."""
-    df = df.assign(g=df.gait.where(df.steady, "~" + df.gait.astype(str)).where(df.status == "ok", "FELL"))
-    return df.groupby(LEVERS).apply(lambda x: pd.Series({
-        "gaits by seed": " ".join(x.sort_values("seed").g),
-        "speed": x.speed.median(), "pitch_amp_deg": 57.2958 * x.pitch_amplitude.median()}),
-        include_groups=False).reset_index()
-
-
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("grid", choices=sorted(GRIDS))
@@ -74,4 +65,4 @@ if __name__ == "__main__":
     if args.csv:
         df.to_csv(args.csv, index=False)
     pd.set_option("display.width", 250, "display.max_rows", 500, "display.max_colwidth", 120)
-    print(seeds_side_by_side(df).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    print(seeds_side_by_side(df, LEVERS).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
