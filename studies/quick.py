@@ -54,6 +54,17 @@ def seeds_side_by_side(df: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
         include_groups=False).reset_index()
 
 
+def run_study(one, jobs: list, keys: list[str], csv: str | None = None, chunksize: int = 2) -> None:
+    """Run ``one(job)`` for every job on 2 processes, optionally write every row to ``csv``, and
+    print one line per setting (``keys``) with the seeds side by side."""
+    with get_context("spawn").Pool(2) as pool:
+        df = pd.DataFrame(pool.map(one, jobs, chunksize=chunksize))
+    if csv:
+        df.to_csv(csv, index=False)
+    pd.set_option("display.width", 250, "display.max_rows", 500, "display.max_colwidth", 120)
+    print(seeds_side_by_side(df, keys).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+
+
 def run_all(ovs: list[str]) -> pd.DataFrame:
     with get_context("spawn").Pool(2) as pool:
         rows = pool.map(one, ovs)

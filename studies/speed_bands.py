@@ -14,12 +14,10 @@ from __future__ import annotations
 
 import argparse
 import itertools
-from multiprocessing import get_context
 
-import pandas as pd
 import yaml
 
-from quick import MODEL, run_overrides, seeds_side_by_side  # studies/ is the script's folder, hence on sys.path
+from quick import MODEL, run_overrides, run_study  # studies/ is the script's folder, hence on sys.path
 
 POINT = {p["speed"]: i for i, p in enumerate(yaml.safe_load(MODEL.read_text())["speed_map"])}
 PROBES = {
@@ -60,9 +58,4 @@ if __name__ == "__main__":
     ap.add_argument("--csv")
     args = ap.parse_args()
     jobs = [dict(target=t, values=v, seed=seed) for t, v in PROBES[args.grid] for seed in [0, 1, 2, 3]]
-    with get_context("spawn").Pool(2) as p:
-        df = pd.DataFrame(p.map(one, jobs, chunksize=2))
-    if args.csv:
-        df.to_csv(args.csv, index=False)
-    pd.set_option("display.width", 250, "display.max_rows", 500, "display.max_colwidth", 90)
-    print(seeds_side_by_side(df, ["target", "changes"]).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    run_study(one, jobs, ["target", "changes"], args.csv)

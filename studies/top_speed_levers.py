@@ -22,11 +22,8 @@ docs/reproduction.md, section 6.
 """
 import argparse
 import itertools
-from multiprocessing import get_context
 
-import pandas as pd
-
-from quick import HIP_ONLY_MAP, run_overrides, seeds_side_by_side  # studies/ is the script's folder, hence on sys.path
+from quick import HIP_ONLY_MAP, run_overrides, run_study  # studies/ is the script's folder, hence on sys.path
 
 
 def _grid(speeds, s, stance_kp, swing_l, swing_kp, k2_seeds):
@@ -60,9 +57,4 @@ if __name__ == "__main__":
     ap.add_argument("grid", choices=sorted(GRIDS))
     ap.add_argument("--csv")
     args = ap.parse_args()
-    with get_context("spawn").Pool(2) as p:
-        df = pd.DataFrame(p.map(one, GRIDS[args.grid], chunksize=4))
-    if args.csv:
-        df.to_csv(args.csv, index=False)
-    pd.set_option("display.width", 250, "display.max_rows", 500, "display.max_colwidth", 120)
-    print(seeds_side_by_side(df, LEVERS).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    run_study(one, GRIDS[args.grid], LEVERS, args.csv, chunksize=4)
