@@ -1,0 +1,68 @@
+"""Study: can the k2 = 0 trot's body rhythm turn 1:1 at the top speed only (paper Fig. 2)?
+
+    python studies/pitch_resonance.py spacing [--csv F]   # hip spacing x stance leg damping, k2 = 0
+    python studies/pitch_resonance.py fine    [--csv F]   # finer, around the promising body, seeds 0-1
+    python studies/pitch_resonance.py gaits   [--csv F]   # hips +-0.18 m with k2 = 0.07, seeds 0-3
+    python studies/pitch_resonance.py k2      [--csv F]   # hips +-0.18 m with k2 = 0.03 / 0.05
+
+Hypothesis (docs/reproduction.md, section 6, gap 1): with little pitch damping (hip PD from the
+vertical, a bouncy stance leg) the body's pitch mode is excited parametrically by the twice-per-
+stride loading and locks 1:1 where the stride frequency meets the pitch frequency; on the shipped
+body that happens near 1.1 m/s (stride 4 Hz), where the paper's body is quietest. The pitch
+frequency scales with the hip spacing d as sqrt(2 k d^2 / I), I = torso + 4 legs' mass d^2, so wider
+hips should move the lock towards the top speed (stride 5.7 Hz at 2.7 m/s). Each body is a variant
+URDF (studies/variant_urdf.py) written to a temporary folder; the shipped model is not touched.
+"""
+from __future__ import annotations
+
+import argparse
+import itertools
+import os
+import tempfile
+from pathlib import Path
+
+from quick import run_overrides, run_study  # studies/ is the script's folder, hence on sys.path
+from variant_urdf import variant
+
+from gaitsim.model import quadruped_urdf
+
+SPEEDS = [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]
+GAIT_SPEEDS = [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]   # configs/paper.yaml's
+VARIANTS = Path(tempfile.gettempdir()) / "gaitsim_pitch_resonance"
+GRIDS = {
+    # (hip_x m, stance leg damping N s/m, hip PD reference, k2, seeds)
+    "spacing": list(itertools.product([0.12, 0.18, 0.24], [10, 20, 40], ["vertical"], [0.0], [0])),
+    # around the one that gave the paper's pattern in "spacing" (hips +-0.18 m, 10 N s/m)
+    "fine": list(itertools.product([0.15, 0.18, 0.21], [7, 10, 14], ["vertical"], [0.0], [0, 1])),
+    "gaits": list(itertools.product([0.18], [10, 14], ["vertical"], [0.07], [0, 1, 2, 3])),
+    # the k2 = 0.07 runs above fall above 1.4 m/s: a weaker load feedback
+    "k2": list(itertools.product([0.18], [14, 20], ["vertical"], [0.03, 0.05], [0, 1])),
+}
+
+
+def urdf_for(hip_x: float) -> Path:
+    path = VARIANTS / f"hip{hip_x:.3f}.urdf"
+    if not path.exists():
+        VARIANTS.mkdir(exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(quadruped_urdf(variant([f"hip_x={hip_x}"])))
+        tmp.replace(path)   # two workers may write the same body: each write is whole
+    return path
+
+
+def one(job: dict) -> dict:
+    row = run_overrides([f"model.urdf={urdf_for(job['hip_x'])}", f"pd.hip_reference={job['ref']}",
+                         f"pd.stance.length_kd={job['kd']}", f"feedback.k2={job['k2']}",
+                         f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
+    row.update({k: job[k] for k in ("hip_x", "kd", "ref", "k2", "target")}, seed=job["seed"])
+    return row
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("grid", choices=sorted(GRIDS))
+    ap.add_argument("--csv")
+    args = ap.parse_args()
+    jobs = [dict(hip_x=h, kd=kd, ref=ref, k2=k2, seed=seed, target=t)
+            for h, kd, ref, k2, seed in GRIDS[args.grid] for t in (GAIT_SPEEDS if k2 else SPEEDS)]
+    run_study(one, jobs, ["hip_x", "kd", "ref", "k2", "target"], args.csv)
