@@ -17,18 +17,12 @@ from __future__ import annotations
 
 import argparse
 import itertools
-import os
-import tempfile
-from pathlib import Path
 
 from quick import run_overrides, run_study  # studies/ is the script's folder, hence on sys.path
-from variant_urdf import variant
-
-from gaitsim.model import quadruped_urdf
+from variant_urdf import cached_urdf
 
 SPEEDS = [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]
 GAIT_SPEEDS = [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]   # configs/paper.yaml's
-VARIANTS = Path(tempfile.gettempdir()) / "gaitsim_pitch_resonance"
 GRIDS = {
     # (hip_x m, stance leg damping N s/m, hip PD reference, k2, seeds)
     "spacing": list(itertools.product([0.12, 0.18, 0.24], [10, 20, 40], ["vertical"], [0.0], [0])),
@@ -40,18 +34,8 @@ GRIDS = {
 }
 
 
-def urdf_for(hip_x: float) -> Path:
-    path = VARIANTS / f"hip{hip_x:.3f}.urdf"
-    if not path.exists():
-        VARIANTS.mkdir(exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(quadruped_urdf(variant([f"hip_x={hip_x}"])))
-        tmp.replace(path)   # two workers may write the same body: each write is whole
-    return path
-
-
 def one(job: dict) -> dict:
-    row = run_overrides([f"model.urdf={urdf_for(job['hip_x'])}", f"pd.hip_reference={job['ref']}",
+    row = run_overrides([f"model.urdf={cached_urdf(hip_x=job['hip_x'])}", f"pd.hip_reference={job['ref']}",
                          f"pd.stance.length_kd={job['kd']}", f"feedback.k2={job['k2']}",
                          f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
     row.update({k: job[k] for k in ("hip_x", "kd", "ref", "k2", "target")}, seed=job["seed"])

@@ -8,7 +8,9 @@ The shipped model is never touched: the variant is a study, not a modelling choi
 from __future__ import annotations
 
 import dataclasses
+import os
 import sys
+import tempfile
 from pathlib import Path
 
 from gaitsim.model import Geometry, quadruped_urdf
@@ -24,6 +26,18 @@ def variant(overrides: list[str]) -> Geometry:
             raise SystemExit(f"unknown Geometry field {name!r}; expected one of {sorted(fields)}")
         kw[name] = float(value)
     return Geometry(**kw)
+
+
+def cached_urdf(**fields: float) -> Path:
+    """The variant's URDF in a temporary folder, written once (studies run it from many workers)."""
+    folder = Path(tempfile.gettempdir()) / "gaitsim_variants"
+    path = folder / (("_".join(f"{k}{v:g}" for k, v in sorted(fields.items())) or "shipped") + ".urdf")
+    if not path.exists():
+        folder.mkdir(exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(quadruped_urdf(variant([f"{k}={v}" for k, v in fields.items()])))
+        tmp.replace(path)   # two workers may write the same body: each write is whole
+    return path
 
 
 if __name__ == "__main__":
