@@ -2,6 +2,8 @@
 
     python studies/body_bands.py coarse [--csv F]   # hips x torso length, k2 = 0.07, seeds 0-1, about 2 min
     python studies/body_bands.py edge   [--csv F]   # the bodies that trot past 1.45 m/s, finely over their edge
+    python studies/body_bands.py wide   [--csv F]   # hips +-0.18-0.24 m on short torsos
+    python studies/body_bands.py h15    [--csv F]   # hips +-0.15 m: its canter band and top, seeds 0-11
 
 On the shipped body the canters sit at 1.24-1.44 m/s and the gallops set in from 1.46, where the
 paper has 2.2 and 2.5 m/s (docs/reproduction.md, section 6): the bands follow the measured speed,
@@ -24,6 +26,7 @@ GRIDS = {   # (hip_x, torso_length) m, target speeds, seeds
              [1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.1], [0, 1, 2, 3]),
     # wider hips on a short torso moved the edge up (hips +-0.18 m on 0.36 m: canters at 1.8 m/s)
     "wide": ([(0.18, 0.36), (0.21, 0.42), (0.24, 0.48)], [1.08, 1.48, 1.7, 1.85, 2.0, 2.2, 2.4, 2.7], [0, 1]),
+    "h15": ([(0.15, 0.50)], [1.5, 1.55, 1.6, 1.65, 2.0, 2.4, 2.7], list(range(12))),
 }
 
 

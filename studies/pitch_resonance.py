@@ -22,7 +22,7 @@ from quick import run_overrides, run_study  # studies/ is the script's folder, h
 from variant_urdf import cached_urdf
 
 SPEEDS = [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]
-GAIT_SPEEDS = [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]   # configs/paper.yaml's
+GAIT_SPEEDS = [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]   # as paper.yaml, 0.35 for 0.46
 GRIDS = {
     # (hip_x m, stance leg damping N s/m, hip PD reference, k2, seeds)
     "spacing": list(itertools.product([0.12, 0.18, 0.24], [10, 20, 40], ["vertical"], [0.0], [0])),
