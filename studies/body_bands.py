@@ -13,10 +13,9 @@ measured speed each body leaves the trot. Each body is a variant URDF in a tempo
 """
 from __future__ import annotations
 
-import argparse
 import itertools
 
-from quick import run_overrides, run_study  # studies/ is the script's folder, hence on sys.path
+from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 from variant_urdf import cached_urdf
 
 GRIDS = {   # (hip_x, torso_length) m, target speeds, seeds
@@ -39,10 +38,7 @@ def one(job: dict) -> dict:
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("grid", choices=sorted(GRIDS))
-    ap.add_argument("--csv")
-    args = ap.parse_args()
+    args = study_args(GRIDS)
     bodies, speeds, seeds = GRIDS[args.grid]
     jobs = [dict(hip_x=h, torso_length=L, target=t, seed=s)
             for (h, L), t, s in itertools.product(bodies, speeds, seeds)]

@@ -16,10 +16,9 @@ URDF (studies/variant_urdf.py) written to a temporary folder; the shipped model 
 """
 from __future__ import annotations
 
-import argparse
 import itertools
 
-from quick import run_overrides, run_study  # studies/ is the script's folder, hence on sys.path
+from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 from variant_urdf import cached_urdf
 
 SPEEDS = [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]
@@ -41,15 +40,12 @@ def one(job: dict) -> dict:
     row = run_overrides([f"model.urdf={cached_urdf(hip_x=job['hip_x'])}", f"pd.hip_reference={job['ref']}",
                          f"pd.stance.length_kd={job['kd']}", f"feedback.k2={job['k2']}",
                          f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
-    row.update({k: job[k] for k in ("hip_x", "kd", "ref", "k2", "target")}, seed=job["seed"])
+    row.update(job)
     return row
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("grid", choices=sorted(GRIDS))
-    ap.add_argument("--csv")
-    args = ap.parse_args()
+    args = study_args(GRIDS)
     jobs = [dict(hip_x=h, kd=kd, ref=ref, k2=k2, seed=seed, target=t)
             for h, kd, ref, k2, seed in GRIDS[args.grid] for t in (GAIT_SPEEDS if k2 else SPEEDS)]
     run_study(one, jobs, ["hip_x", "kd", "ref", "k2", "target"], args.csv)

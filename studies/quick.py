@@ -5,6 +5,7 @@
 """
 from __future__ import annotations
 
+import argparse
 import sys
 from multiprocessing import get_context
 from pathlib import Path
@@ -52,6 +53,14 @@ def seeds_side_by_side(df: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
         "pitch_amp_deg": 57.2958 * x.pitch_amplitude.median(),
         "pitch_1x_deg": 57.2958 * x.pitch_1x.median(), "pitch_2x_deg": 57.2958 * x.pitch_2x.median()}),
         include_groups=False).reset_index()
+
+
+def study_args(grids: dict) -> argparse.Namespace:
+    """The command line every grid study shares: a grid name from ``grids`` and ``--csv``."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("grid", choices=sorted(grids))
+    ap.add_argument("--csv", help="also write every episode's summary row here")
+    return ap.parse_args()
 
 
 def run_study(one, jobs: list, keys: list[str], csv: str | None = None, chunksize: int = 2) -> None:

@@ -12,12 +12,11 @@ blends in from the slowest point. k2 = 0.07, seeds 0-3, 20 s episodes classified
 """
 from __future__ import annotations
 
-import argparse
 import itertools
 
 import yaml
 
-from quick import MODEL, run_overrides, run_study  # studies/ is the script's folder, hence on sys.path
+from quick import MODEL, run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 POINT = {p["speed"]: i for i, p in enumerate(yaml.safe_load(MODEL.read_text())["speed_map"])}
 PROBES = {
@@ -53,9 +52,6 @@ def one(job: dict) -> dict:
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("grid", choices=sorted(PROBES))
-    ap.add_argument("--csv")
-    args = ap.parse_args()
+    args = study_args(PROBES)
     jobs = [dict(target=t, values=v, seed=seed) for t, v in PROBES[args.grid] for seed in [0, 1, 2, 3]]
     run_study(one, jobs, ["target", "changes"], args.csv)

@@ -20,10 +20,9 @@ every speed of the episode, start-up included. One row per (grid point, k2), see
 These grids chose the top of the shipped speed path (configs/model.yaml); the results are in
 docs/reproduction.md, section 6.
 """
-import argparse
 import itertools
 
-from quick import HIP_ONLY_MAP, run_overrides, run_study  # studies/ is the script's folder, hence on sys.path
+from quick import HIP_ONLY_MAP, run_overrides, run_study, study_args  # studies/ is on sys.path
 
 
 def _grid(speeds, s, stance_kp, swing_l, swing_kp, k2_seeds):
@@ -53,8 +52,5 @@ def one(job: dict) -> dict:
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("grid", choices=sorted(GRIDS))
-    ap.add_argument("--csv")
-    args = ap.parse_args()
+    args = study_args(GRIDS)
     run_study(one, GRIDS[args.grid], LEVERS, args.csv, chunksize=4)
