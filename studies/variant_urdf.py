@@ -29,13 +29,15 @@ def variant(overrides: list[str]) -> Geometry:
 
 
 def cached_urdf(**fields: float) -> Path:
-    """The variant's URDF in a temporary folder, written once (studies run it from many workers)."""
+    """The variant's URDF in a temporary folder (studies call it from many workers). The text is
+    regenerated each call, so a file left by an older Geometry() is rewritten, never reused."""
+    text = quadruped_urdf(variant([f"{k}={v}" for k, v in fields.items()]))
     folder = Path(tempfile.gettempdir()) / "gaitsim_variants"
     path = folder / (("_".join(f"{k}{v:g}" for k, v in sorted(fields.items())) or "shipped") + ".urdf")
-    if not path.exists():
+    if not path.exists() or path.read_text() != text:
         folder.mkdir(exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(quadruped_urdf(variant([f"{k}={v}" for k, v in fields.items()])))
+        tmp.write_text(text)
         tmp.replace(path)   # two workers may write the same body: each write is whole
     return path
 
