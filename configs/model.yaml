@@ -8,7 +8,8 @@ speed: 1.1                 # m/s, selects the speed parameters (not a commanded 
 duration: 20               # s
 seed: 0                    # sets the initial CPG state
 model:
-  urdf: ../urdf/quadruped/quadruped.urdf
+  urdf: null               # the bundled body, urdf/quadruped/quadruped.urdf (= Geometry()); a variant body:
+                           # --set model.geometry.hip_x=0.15 (any Geometry field; docs/config.md)
 cpg:                       # Matsuoka half-centres [supp?]
   tr: 0.0473
   ta: 0.6

@@ -7,12 +7,13 @@ that resolved form is what an HDF5 file stores, so an episode can be rerun from 
 from __future__ import annotations
 
 import copy
+import dataclasses
 import difflib
 from pathlib import Path
 from typing import Any, Literal, Optional, Union, get_args
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model, model_validator
 
 
 class ConfigError(ValueError):
@@ -143,8 +144,40 @@ class PhysicsConfig(_Strict):
         return self
 
 
+def _unit(name: str) -> str:
+    return "kg" if name.endswith("_mass") else "rad" if name == "hip_limit" else "m"
+
+
+def _geometry_config() -> type[BaseModel]:
+    """One optional key per ``gaitsim.model.Geometry`` field: the body built from these changes."""
+    from gaitsim.model import Geometry
+    signed = {"com_x", "hip_z"}   # offsets may be negative; every other field is a size or a mass
+    return create_model("GeometryConfig", __base__=_Strict, **{
+        f.name: (Optional[float], Field(None, **({} if f.name in signed else {"gt": 0}),
+                                       description=f"gaitsim.model.Geometry.{f.name}, {_unit(f.name)} (default "
+                                                   f"{f.default:g}; urdf/quadruped/README.md); any key set here "
+                                                   "builds the body from Geometry instead of a URDF file"))
+        for f in dataclasses.fields(Geometry)})
+
+
+GeometryConfig = _geometry_config()
+
+
 class ModelConfig(_Strict):
-    urdf: Optional[str] = Field(None, description="URDF path (relative to the config file); None = bundled")
+    urdf: Optional[str] = Field(None, description="URDF path (relative to the config file); None = bundled "
+                                                  "(or generated, when a model.geometry key is set)")
+    geometry: GeometryConfig = Field(GeometryConfig(), description="")
+
+    @model_validator(mode="after")
+    def _one_body(self):
+        if self.urdf and self.geometry_changes():
+            raise KeyProblem("geometry", "give either model.urdf or model.geometry, not both "
+                                         f"(model.urdf is {self.urdf})")
+        return self
+
+    def geometry_changes(self) -> dict[str, float]:
+        """The ``Geometry`` fields this config changes (m, kg); empty = the URDF file is used."""
+        return self.geometry.model_dump(exclude_none=True)
 
 
 class InitialConfig(_Strict):
@@ -220,7 +253,11 @@ class EpisodeConfig(_Strict):
         return isinstance(self.speed, SpeedRamp) or (self.initial.startup > 0 and bool(self.speed_map))
 
     def urdf_path(self) -> Path:
-        from gaitsim.model import bundled_urdf
+        """The URDF the episode loads: ``model.urdf``, a file generated from ``model.geometry``
+        (gaitsim.model.generated_urdf), or the bundled model."""
+        from gaitsim.model import Geometry, bundled_urdf, generated_urdf
+        if self.model.geometry_changes():
+            return generated_urdf(Geometry(**self.model.geometry_changes()))
         return Path(self.model.urdf) if self.model.urdf else bundled_urdf()
 
     def to_yaml(self) -> str:

@@ -12,6 +12,9 @@ Each leg: revolute hip (axis -y, so a positive hip angle swings the foot forward
 """
 from __future__ import annotations
 
+import hashlib
+import os
+import tempfile
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -136,6 +139,23 @@ def quadruped_urdf(g: Geometry = Geometry()) -> str:
 def bundled_urdf() -> Path:
     """Path of the shipped quadruped URDF (works from a checkout and after `pip install .`)."""
     return Path(str(resources.files("gaitsim_models") / "quadruped" / "quadruped.urdf"))
+
+
+def generated_urdf(g: Geometry) -> Path:
+    """A URDF file of ``quadruped_urdf(g)`` (what ``model.geometry`` in a config loads).
+
+    The file is named by its content's hash in a folder under the temporary directory, so the
+    same geometry always maps to the same bytes and a changed ``Geometry`` never reuses an old
+    file; it is written atomically, as parallel sweep workers may ask for it at once.
+    """
+    text = quadruped_urdf(g)
+    path = Path(tempfile.gettempdir()) / "gaitsim_urdf" / f"{hashlib.sha256(text.encode()).hexdigest()[:16]}.urdf"
+    if not path.is_file():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+        tmp.write_text(text)
+        tmp.replace(path)
+    return path
 
 
 def write_bundled_urdf(path: Path | None = None) -> Path:

@@ -104,6 +104,12 @@ CONFIG_CASES = [
      ["--set 'speed_map.1.stance_length_kp=-1': key 'speed_map.1.stance_length_kp': expected a value >= 0"]),
     ("set-urdf-missing", MINI, ["--set", "model.urdf=/nonexistent/q.urdf"],
      ["--set 'model.urdf=/nonexistent/q.urdf': key 'model.urdf': /nonexistent/q.urdf does not exist"]),
+    ("geometry-typo", MINI, ["--set", "model.geometry.hipx=0.15"],
+     ["--set 'model.geometry.hipx=0.15': unknown key 'model.geometry.hipx' (did you mean 'model.geometry.hip_x'?)"]),
+    ("geometry-negative", MINI + "model:\n  geometry: {torso_length: -0.5}\n", [],
+     ["c.yaml:4: key 'model.geometry.torso_length': expected a value > 0"]),
+    ("geometry-and-urdf", MINI + "model:\n  urdf: q.urdf\n", ["--set", "model.geometry.hip_x=0.15"],
+     ["key 'model.geometry': give either model.urdf or model.geometry, not both"]),
 ]
 
 

@@ -7,13 +7,37 @@ import pytest
 from gaitsim._quiet import pybullet as pb
 from gaitsim.body import Body
 from gaitsim.config import config_from_dict
-from gaitsim.model import DUMMY_MASS, Geometry, bundled_urdf, quadruped_urdf
+from gaitsim.model import DUMMY_MASS, Geometry, bundled_urdf, generated_urdf, quadruped_urdf
+from gaitsim.sweep import config_hash
 
 URDFS = sorted((bundled_urdf().parents[1]).glob("*/*.urdf"))
 
 
 def test_shipped_urdf_is_generated_from_geometry():
     assert bundled_urdf().read_text() == quadruped_urdf(Geometry())
+
+
+def _cfg(**kw):
+    return config_from_dict({"duration": 1.0, **kw})
+
+
+def test_model_geometry_builds_the_variant_body():
+    """`model.geometry` loads quadruped_urdf(Geometry(changes)); the hips sit where it says; it steps."""
+    cfg = _cfg(model={"geometry": {"hip_x": 0.15}})
+    path = cfg.urdf_path()
+    assert path.read_text() == quadruped_urdf(Geometry(hip_x=0.15)) != bundled_urdf().read_text()
+    assert generated_urdf(Geometry(hip_x=0.15)) == path            # the same body, the same file
+    hips = {j.get("name"): float(j.find("origin").get("xyz").split()[0])
+            for j in ET.parse(path).getroot().iter("joint") if j.get("name", "").endswith("_hip")}
+    assert hips == {"LF_hip": 0.15, "RF_hip": 0.15, "LH_hip": -0.15, "RH_hip": -0.15}
+    with Body(cfg) as body:   # it loads (the 7.0 kg and joint checks pass) and stands on its feet
+        body.reset(body.standing_height(0.12), 0.0, 0.0, 0.0, 0.12)
+        for _ in range(200):
+            body.step()
+        assert sum(body.sense().load) == pytest.approx(7.0 * 9.81, rel=0.05)
+    other = _cfg(model={"geometry": {"hip_x": 0.18}})
+    assert len({config_hash(_cfg()), config_hash(cfg), config_hash(other)}) == 3
+    assert config_hash(cfg) == config_hash(_cfg(model={"geometry": {"hip_x": 0.15}}))
 
 
 @pytest.mark.parametrize("urdf", URDFS, ids=lambda p: p.parent.name)
@@ -28,10 +52,6 @@ def test_urdf_masses_match_paper(urdf):
     dummies = [m for n, m in links.items() if n.startswith("base_")]
     assert sum(links.values()) - sum(dummies) == pytest.approx(7.0)
     assert all(m <= DUMMY_MASS for m in dummies)
-
-
-def _cfg(**kw):
-    return config_from_dict({"duration": 1.0, **kw})
 
 
 def test_planar_lock_keeps_y_roll_yaw_zero():

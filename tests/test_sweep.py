@@ -12,6 +12,7 @@ import pandas as pd
 import pytest
 
 from gaitsim.config import load_config
+from gaitsim.model import bundled_urdf
 from gaitsim.record import TRACES, read_episode
 from gaitsim.sweep import (SweepError, _remote_job, config_hash, episode_file_status, expand, load_sweep,
                            plan_sweep, read_manifest, run_one, run_sweep, write_manifest)
@@ -118,8 +119,20 @@ def test_episodes_resolve_as_gaitsim_run_would(tmp_path):
                               "physics.solver_iterations=40", "initial.vx=0.1"])
     assert ep.config == ref and ep.hash == config_hash(ref) and ep.file == f"{ep.hash}.h5"
     assert ep.config.feedback.k1 == load_config(SMOKE).feedback.k1   # a mapping merges, not replaces
-    assert Path(ep.config.model.urdf).is_absolute() and Path(ep.config.model.urdf).exists()
     assert sw.swept_keys == ["speed", "seed", "physics.solver_iterations"]
+
+
+def test_a_base_files_paths_resolve_against_that_file(tmp_path):
+    """A relative model.urdf in a base file two folders away names the file beside that base."""
+    (tmp_path / "models").mkdir()
+    (tmp_path / "models" / "q.urdf").write_text(bundled_urdf().read_text())
+    (tmp_path / "models" / "base.yaml").write_text(f"base: {os.path.relpath(SMOKE, tmp_path / 'models')}\n"
+                                                   "model: {urdf: q.urdf}\n")
+    (tmp_path / "runs").mkdir()
+    path = tmp_path / "runs" / "sw.yaml"
+    path.write_text("base: ../models/base.yaml\nduration: 0.6\nsweep:\n  grid: {seed: [0]}\n")
+    (ep,) = load_sweep(path).episodes
+    assert ep.config.model.urdf == str((tmp_path / "models" / "q.urdf").resolve())
 
 
 def test_same_config_twice_runs_once(tmp_path):
