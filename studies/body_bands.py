@@ -9,14 +9,13 @@ On the shipped body the canters sit at 1.24-1.44 m/s and the gallops set in from
 paper has 2.2 and 2.5 m/s (docs/reproduction.md, section 6): the bands follow the measured speed,
 not the route through the speed parameters (studies/speed_bands.py). This asks the body instead:
 the hip spacing and the torso length (pitch inertia) on the shipped speed path, and at which
-measured speed each body leaves the trot. Each body is a variant URDF in a temporary folder.
+measured speed each body leaves the trot. Each body is a `model.geometry` override (docs/config.md).
 """
 from __future__ import annotations
 
 import itertools
 
 from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
-from variant_urdf import cached_urdf
 
 GRIDS = {   # (hip_x, torso_length) m, target speeds, seeds
     "coarse": (list(itertools.product([0.12, 0.15, 0.18], [0.36, 0.50, 0.64])),
@@ -30,8 +29,8 @@ GRIDS = {   # (hip_x, torso_length) m, target speeds, seeds
 
 
 def one(job: dict) -> dict:
-    urdf = cached_urdf(hip_x=job["hip_x"], torso_length=job["torso_length"])
-    row = run_overrides([f"model.urdf={urdf}", "feedback.k2=0.07", f"speed={job['target']}",
+    row = run_overrides([f"model.geometry.hip_x={job['hip_x']}", f"model.geometry.torso_length={job['torso_length']}",
+                         "feedback.k2=0.07", f"speed={job['target']}",
                          f"seed={job['seed']}", "duration=20"])
     row.update(job)
     return row

@@ -11,15 +11,14 @@ vertical, a bouncy stance leg) the body's pitch mode is excited parametrically b
 stride loading and locks 1:1 where the stride frequency meets the pitch frequency; on the shipped
 body that happens near 1.1 m/s (stride 4 Hz), where the paper's body is quietest. The pitch
 frequency scales with the hip spacing d as sqrt(2 k d^2 / I), I = torso + 4 legs' mass d^2, so wider
-hips should move the lock towards the top speed (stride 5.7 Hz at 2.7 m/s). Each body is a variant
-URDF (studies/variant_urdf.py) written to a temporary folder; the shipped model is not touched.
+hips should move the lock towards the top speed (stride 5.7 Hz at 2.7 m/s). Each body is a
+`model.geometry` override (docs/config.md); the shipped model is not touched.
 """
 from __future__ import annotations
 
 import itertools
 
 from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
-from variant_urdf import cached_urdf
 
 SPEEDS = [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]
 GAIT_SPEEDS = [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]   # as paper.yaml, 0.35 for 0.46
@@ -37,7 +36,7 @@ GRIDS = {
 
 
 def one(job: dict) -> dict:
-    row = run_overrides([f"model.urdf={cached_urdf(hip_x=job['hip_x'])}", f"pd.hip_reference={job['ref']}",
+    row = run_overrides([f"model.geometry.hip_x={job['hip_x']}", f"pd.hip_reference={job['ref']}",
                          f"pd.stance.length_kd={job['kd']}", f"feedback.k2={job['k2']}",
                          f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
     row.update(job)
