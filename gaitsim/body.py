@@ -92,6 +92,8 @@ class Body:
         plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
         self.ground = pb.createMultiBody(0, plane, physicsClientId=c)
         pb.changeDynamics(self.ground, -1, lateralFriction=ph.ground_friction, physicsClientId=c)
+        # errors about the model name the key it came from (a file, or a body built from model.geometry)
+        self._source = "model.geometry" if cfg.model.geometry_changes() else "model.urdf"
         try:
             self.robot = self._load(cfg.urdf_path())
             self._index_joints()
@@ -104,9 +106,9 @@ class Body:
     def _load(self, path: Path) -> int:
         if not path.is_file():
             what = "is a folder, expected a URDF file" if path.is_dir() else "does not exist"
-            raise ConfigError(f"model.urdf: {path} {what}")
+            raise ConfigError(f"{self._source}: {path} {what}")
         if path.stat().st_size == 0:
-            raise ConfigError(f"model.urdf: {path} is empty, expected a URDF file")
+            raise ConfigError(f"{self._source}: {path} is empty, expected a URDF file")
         with _captured_output() as log:
             try:
                 robot = pb.loadURDF(str(path), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE,
@@ -114,7 +116,7 @@ class Body:
             except pb.error:
                 robot = None
         if robot is None:
-            raise ConfigError(f"model.urdf: {path}{_urdf_problem(log.text)}")
+            raise ConfigError(f"{self._source}: {path}{_urdf_problem(log.text)}")
         return robot
 
     def _index_joints(self) -> None:
@@ -124,12 +126,12 @@ class Body:
         path = self.cfg.urdf_path()
         missing = [n for n in REQUIRED_JOINTS if n not in names]
         if missing:
-            raise ConfigError(f"model.urdf: {path}: joints {missing} missing; "
+            raise ConfigError(f"{self._source}: {path}: joints {missing} missing; "
                               f"the controller needs {list(REQUIRED_JOINTS)}")
         wrong = [f"{n} is {JOINT_TYPE_NAMES.get(t, t)}" for n in REQUIRED_JOINTS
                  if (t := pb.getJointInfo(r, names[n], physicsClientId=c)[2]) != _required_type(n)]
         if wrong:
-            raise ConfigError(f"model.urdf: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
+            raise ConfigError(f"{self._source}: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
                               "prismatic base_x, base_z and knees, revolute base_pitch and hips")
         self.joint = names
         self.base = [names[n] for n in BASE_JOINTS]
@@ -145,10 +147,10 @@ class Body:
             m = pb.getDynamicsInfo(r, j, physicsClientId=c)[0]
             if j not in dummies and not m > 0:
                 link = pb.getJointInfo(r, j, physicsClientId=c)[12].decode()
-                raise ConfigError(f"model.urdf: {path}: link '{link}' has mass {m:g} kg, expected > 0")
+                raise ConfigError(f"{self._source}: {path}: link '{link}' has mass {m:g} kg, expected > 0")
         mass = self.total_mass()
         if abs(mass - EXPECTED_MASS) > 0.01:
-            raise ConfigError(f"model.urdf: {path}: total mass {mass:.4f} kg, expected {EXPECTED_MASS} kg (paper)")
+            raise ConfigError(f"{self._source}: {path}: total mass {mass:.4f} kg, expected {EXPECTED_MASS} kg (paper)")
         # Knee slider position 0 is this hip-to-foot-centre length (the URDF's upper+lower).
         hip_state = pb.getLinkState(r, self.hips[0], computeForwardKinematics=1, physicsClientId=c)
         foot_state = pb.getLinkState(r, self.feet[0], computeForwardKinematics=1, physicsClientId=c)

@@ -166,7 +166,7 @@ GeometryConfig = _geometry_config()
 class ModelConfig(_Strict):
     urdf: Optional[str] = Field(None, description="URDF path (relative to the config file); None = bundled "
                                                   "(or generated, when a model.geometry key is set)")
-    geometry: GeometryConfig = Field(GeometryConfig(), description="")
+    geometry: GeometryConfig = Field(GeometryConfig(), description="a variant body: Geometry fields to change")
 
     @model_validator(mode="after")
     def _one_body(self):
@@ -176,7 +176,7 @@ class ModelConfig(_Strict):
         return self
 
     def geometry_changes(self) -> dict[str, float]:
-        """The ``Geometry`` fields this config changes (m, kg); empty = the URDF file is used."""
+        """The ``Geometry`` fields this config changes (m, kg, rad); empty = the URDF file is used."""
         return self.geometry.model_dump(exclude_none=True)
 
 

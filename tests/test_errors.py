@@ -222,6 +222,15 @@ URDF_CASES = [
 ]
 
 
+def test_geometry_off_the_papers_mass_exits_2_naming_the_key(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "c.yaml").write_text(MINI + "model:\n  geometry: {torso_mass: 5.0}\n")
+    code, lines, left = invoke(["run", "c.yaml", "--out", "o.h5"], tmp_path)
+    assert code == 2 and len(lines) == 1, lines
+    assert lines[0].startswith("error: model.geometry: ") and "total mass 8.0000 kg, expected 7.0 kg" in lines[0]
+    assert left == ["c.yaml"]
+
+
 @pytest.mark.parametrize("case", URDF_CASES, ids=[c[0] for c in URDF_CASES])
 def test_bad_urdf_exits_2_naming_the_file(case, tmp_path, monkeypatch, capfd):
     _, text, fragments = case
