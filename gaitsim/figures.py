@@ -142,15 +142,22 @@ def gait_vs_speed(df, path: Path) -> list[Path]:
 
 
 def pitch_amplitude_vs_speed(df, path: Path) -> list[Path]:
-    """Half peak-to-peak pitch oscillation against speed (paper Fig. 2: large at low and high speed)."""
-    fig, ax = plt.subplots(figsize=(5.5, 3.6))
+    """Half peak-to-peak pitch oscillation against speed (paper Fig. 2: large at low and high speed),
+    and, without load feedback, its once- and twice-per-stride parts (the paper's 1:1 and 1:2)."""
+    fig, (ax, hx) = plt.subplots(1, 2, figsize=(10, 3.6))
     for k2, d in df.groupby("k2"):
         d = d.sort_values("speed")
         ax.plot(d["speed"], np.degrees(d["pitch_amplitude"]), "o", ms=4, label=f"k2 = {k2:g}")
-    ax.set_xlabel("measured speed [m/s]")
     ax.set_ylabel("pitch amplitude [deg]")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
+    d = df[df["k2"] == 0].sort_values("speed")
+    hx.plot(d["speed"], np.degrees(d["pitch_2x"]), "o", ms=4, color="C0", label="twice per stride (1:2)")
+    hx.plot(d["speed"], np.degrees(d["pitch_1x"]), "^", ms=4, color="C3", label="once per stride (1:1)")
+    hx.set_title("k2 = 0: pitch per stride harmonic" + ("" if len(d) else " (no k2 = 0 episode)"), fontsize=9)
+    hx.set_ylabel("harmonic amplitude [deg]")
+    for a in (ax, hx):
+        a.set_xlabel("measured speed [m/s]")
+        a.legend(fontsize=8)
+        a.grid(alpha=0.3)
     fig.tight_layout()
     return save(fig, path)
 
