@@ -5,6 +5,7 @@
     python studies/pitch_resonance.py gaits   [--csv F]   # hips +-0.18 m with k2 = 0.07, seeds 0-3
     python studies/pitch_resonance.py k2      [--csv F]   # hips +-0.18 m with k2 = 0.03 / 0.05
     python studies/pitch_resonance.py wide_k2 [--csv F]   # hips +-0.24 m with k2 = 0.05 / 0.07
+    python studies/pitch_resonance.py weak_k2 [--csv F]   # hips +-0.18 m, 10 N s/m, k2 = 0.01 / 0.02
 
 Hypothesis (docs/reproduction.md, section 6, gap 1): with little pitch damping (hip PD from the
 vertical, a bouncy stance leg) the body's pitch mode is excited parametrically by the twice-per-
@@ -30,6 +31,8 @@ GRIDS = {
     "gaits": list(itertools.product([0.18], [10, 14], ["vertical"], [0.07], [0, 1, 2, 3])),
     # the k2 = 0.07 runs above fall above 1.4 m/s: a weaker load feedback
     "k2": list(itertools.product([0.18], [14, 20], ["vertical"], [0.03, 0.05], [0, 1])),
+    # the Fig. 2 body itself (10 N s/m) with the weakest load feedback
+    "weak_k2": list(itertools.product([0.18], [10], ["vertical"], [0.01, 0.02], [0, 1])),
     # the widest hips lock more gently at k2 = 0 (1x 0.7 deg at 1.5 and 2.7 m/s): do they carry k2?
     "wide_k2": list(itertools.product([0.24], [10], ["vertical"], [0.05, 0.07], [0, 1])),
 }
