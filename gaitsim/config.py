@@ -256,8 +256,9 @@ class EpisodeConfig(_Strict):
         """The URDF the episode loads: ``model.urdf``, a file generated from ``model.geometry``
         (gaitsim.model.generated_urdf), or the bundled model."""
         from gaitsim.model import Geometry, bundled_urdf, generated_urdf
-        if self.model.geometry_changes():
-            return generated_urdf(Geometry(**self.model.geometry_changes()))
+        changes = self.model.geometry_changes()
+        if changes:
+            return generated_urdf(Geometry(**changes))
         return Path(self.model.urdf) if self.model.urdf else bundled_urdf()
 
     def to_yaml(self) -> str:
