@@ -1,7 +1,7 @@
 # Study: does the gait in the canter band (1.3-1.48 m/s target) depend on the history? Ramps from a
 # gallop down into the band and from a trot up into it, then held (final body, k2 = 0.07).
 #   gaitsim sweep studies/canter_band_history.yaml    -> results/canter_band_history/ramps.md
-# Result in docs/reproduction.md, section 6 (unusual canters).
+# Result in docs/reproduction.md, section 6 (gap 3).
 base: ../configs/model.yaml
 report: paper
 sweep:

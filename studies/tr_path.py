@@ -1,0 +1,46 @@
+"""Study: the rise time constant Tr along the speed path (the one CPG speed parameter kept fixed).
+
+    python studies/tr_path.py medium [--csv F]   # Tr changed from the 1.48 m/s point up, 1.08-2.7 m/s
+    python studies/tr_path.py top    [--csv F]   # Tr raised from the 1.85 or 2.26 m/s point up, 1.3-2.7 m/s
+
+The paper lists Tr among its seven speed parameters; the shipped path keeps it at the recovered
+0.0473 s at every speed (docs/modelling-choices.md). Faster or slower neurons change how far a
+given load difference delays a flexor, so a Tr that changes with speed might move the canter band
+(1.24-1.44 m/s, paper 2.2) without touching the walks and the medium trot. Each path is monotonic in
+speed and sets `speed_map.N.tr` at every point (a point must give the same keys as the others).
+k2 = 0.07, seeds 0-3, 20 s episodes classified after 5 s.
+"""
+from __future__ import annotations
+
+import itertools
+
+from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+
+TR = 0.0473   # s, the recovered value, kept up to 1.08 m/s by every path
+PATHS = {     # Tr at the eight speed_map points (0.23, 0.46, 0.74, 1.08, 1.48, 1.85, 2.26, 2.70 m/s)
+    "faster": [TR] * 4 + [0.040, 0.035, 0.035, 0.035],
+    "fastest": [TR] * 4 + [0.035, 0.030, 0.030, 0.030],
+    "slower": [TR] * 4 + [0.055, 0.060, 0.060, 0.060],
+    "slower_from_1.85": [TR] * 5 + [0.055, 0.060, 0.060],
+    "gently_from_1.85": [TR] * 5 + [0.052, 0.056, 0.060],
+    "slower_from_2.26": [TR] * 6 + [0.055, 0.060],
+}
+GRIDS = {
+    "medium": (["faster", "fastest", "slower"], [1.08, 1.2, 1.3, 1.4, 1.48, 1.7, 1.85, 2.1, 2.4, 2.7]),
+    "top": (["slower_from_1.85", "gently_from_1.85", "slower_from_2.26"],
+            [1.3, 1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]),
+}
+
+
+def one(job: dict) -> dict:
+    trs = [f"speed_map.{i}.tr={v}" for i, v in enumerate(PATHS[job["path"]])]
+    row = run_overrides(trs + ["feedback.k2=0.07", f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
+    row.update(job)
+    return row
+
+
+if __name__ == "__main__":
+    args = study_args(GRIDS)
+    paths, speeds = GRIDS[args.grid]
+    jobs = [dict(path=p, target=t, seed=s) for p, t, s in itertools.product(paths, speeds, range(4))]
+    run_study(one, jobs, ["path", "target"], args.csv)
