@@ -108,6 +108,7 @@ def _print_summary(row: dict, out: Path, result) -> None:
     typer.echo(f"duty factor   {duty}  flight {f('flight_fraction', '{:.2f}')}")
     typer.echo(f"lags          pair1 (RF/LH) {f('lag1')}  pair2 (LF/RH) {f('lag2')}  RF onset phase in the LF stride {f('rf_phase')}")
     typer.echo(f"gait          {row.get('gait')} ({'steady' if row.get('steady') else 'not steady'})")
+    typer.echo(f"footfalls     {row.get('footfall_order', '-')} (diagonality {f('diagonality', '{:.2f}')})")
     typer.echo(f"pitch         mean {f('pitch_mean', '{:.4f}')} rad, amplitude {f('pitch_amplitude', '{:.4f}')} rad")
     typer.echo(f"sim rate      {result.steps_per_second:,.0f} steps/s ({result.wall_time:.2f} s wall)")
     typer.echo(f"wrote         {out}")

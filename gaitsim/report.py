@@ -4,7 +4,7 @@
 
 - ``summary.csv``: every episode (k2, speed, seed, initial pitch, all summary figures);
 - ``tilt_table.md``: the 3x3 tilt-to-gait table (episodes and strides) and the rule share;
-- ``gait_stats.md``: per gait, speed range, stride period, duty factor, flight, lags, ratio;
+- ``gait_stats.md``: per gait, speed range, stride period, duty factor, flight, lags, ratio, footfalls;
 - ``ramps.md``: the gait sequence of each ramp;
 - figures ``fig_gaits``, ``fig_gait_vs_speed``, ``fig_pitch_amplitude``, ``fig_ramp_*`` (PNG + SVG);
 - ``report.md``: all of the above on one page.
@@ -162,16 +162,27 @@ def _fmt(v, digits=2):
     return "-" if v is None or (isinstance(v, float) and not np.isfinite(v)) else f"{v:.{digits}f}"
 
 
+def _footfalls(e: pd.DataFrame) -> str:
+    """The most common footfall order over a gait's episodes, and the share of their strides whose
+    feet land in the order the gait's name implies (over all their strides)."""
+    if "footfall_order" not in e:
+        return "-"
+    w = e.gait_strides.where(np.isfinite(e.footfall_match), 0)
+    share = (e.footfall_match.fillna(0) * w).sum() / max(1, w.sum())
+    return f"{e.footfall_order.mode().iloc[0]} ({100 * share:.0f}%)"
+
+
 def gait_stats(df: pd.DataFrame) -> str:
     """Markdown: per steady gait (constant speed, k2 > 0), figures over the strides of that gait."""
     d = df[(~df.ramp) & (df.k2 > 0) & df.steady.astype(bool) & (df.status == "ok")]
     lines = ["| gait | episodes | seeds | speed range [m/s] | stride period [s] | duty factor | flight fraction "
-             "| lag pair1 (RF/LH) | lag pair2 (LF/RH) | leg:body (episodes) | pitch 1x / 2x [deg] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| lag pair1 (RF/LH) | lag pair2 (LF/RH) | leg:body (episodes) | pitch 1x / 2x [deg] "
+             "| footfall order (strides as named) | diagonality |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for g in GAITS:
         e = d[d.gait == g]
         if e.empty:
-            lines.append(f"| {g} | 0 | - | not observed | | | | | | | |")
+            lines.append(f"| {g} | 0 | - | not observed | | | | | | | | | |")
             continue
         rhythm = ", ".join(f"{k} x{n}" for k, n in e.leg_body.value_counts().items())
         lines.append(
@@ -179,7 +190,8 @@ def gait_stats(df: pd.DataFrame) -> str:
             f"| {e.speed.min():.2f}-{e.speed.max():.2f} | {_fmt(e.stride_period.median(), 3)} "
             f"| {_fmt(e.duty_factor.median())} | {_fmt(e.flight_fraction.min())}-{_fmt(e.flight_fraction.max())} "
             f"| {_fmt(e.lag1.median())} | {_fmt(e.lag2.median())} | {rhythm} "
-            f"| {_fmt(np.degrees(e.pitch_1x.median()))} / {_fmt(np.degrees(e.pitch_2x.median()))} |")
+            f"| {_fmt(np.degrees(e.pitch_1x.median()))} / {_fmt(np.degrees(e.pitch_2x.median()))} "
+            f"| {_footfalls(e)} | {_fmt(e.diagonality.median()) if 'diagonality' in e else '-'} |")
     return "\n".join(lines) + "\n"
 
 

@@ -8,6 +8,7 @@ import pytest
 
 from gaitsim import run_episode
 from gaitsim.analysis import summarize
+from gaitsim.analysis.footfalls import FOOTFALL_ORDER
 from gaitsim.config import load_config
 from tests.conftest import ROOT
 
@@ -29,6 +30,10 @@ def test_slow_walk_needs_load_feedback():
     assert with_fb["gait"] in ("LS-walk", "DS-walk"), with_fb["gait"]
     assert with_fb["duty_factor"] > 0.5 and with_fb["flight_fraction"] == 0.0   # a walk: no flight
     assert abs(with_fb["lag1"]) >= 0.05 and abs(with_fb["lag2"]) >= 0.05
+    # the feet agree with the swing onsets: the walk's footfall order and Hildebrand's diagonality
+    assert with_fb["footfall_order"] == FOOTFALL_ORDER[with_fb["gait"]]
+    assert (with_fb["diagonality"] < 0.45) if with_fb["gait"] == "LS-walk" else (with_fb["diagonality"] > 0.55)
+    assert abs(without["diagonality"] - 0.5) < 0.05   # a trot by its feet too (measured: 0.54, hind feet land first)
 
 
 def test_fast_gallop_needs_load_feedback():
@@ -50,6 +55,7 @@ def test_canter_between_trot_and_gallop_needs_load_feedback():
     assert with_fb["gait"] in ("R-canter", "L-canter") and with_fb["steady"], with_fb["gait"]
     split, level = sorted([abs(with_fb["lag1"]), abs(with_fb["lag2"])], reverse=True)
     assert split >= 0.08 and level <= 0.03
+    assert with_fb["footfall_order"] == FOOTFALL_ORDER[with_fb["gait"]]   # e.g. (LF+RH)-RF-LH
     assert with_fb["flight_fraction"] > 0.05
 
 

@@ -1,0 +1,92 @@
+"""Gait measures from the feet alone: touchdown order and Hildebrand's diagonality.
+
+The gait names (``gaits``) come from the CPG's swing onsets, as the paper orders its gaits by
+flexor activation. This module reads only ``legs/contact``, so it is an independent check that
+the animal-gait names also hold for the footfalls a biomechanist would film:
+
+- **touchdowns**: a foot's contact starting after it was off the ground for at least
+  ``MIN_AIR`` s. Rigid contacts bounce on impact (airs of 2-60 ms in the reproduction's canters
+  and trots); a swing keeps the foot up 100-200 ms, and no air lasts 80-100 ms there.
+- **footfall order** of a stride: the other three feet's touchdowns after an LF touchdown, in
+  the order they land within one stride (the cycle read from LF, as the paper writes its swing
+  orders); feet landing within ``together`` of a stride of their neighbour are joined with '+'.
+- **diagonality** (Hildebrand 1965): the fraction of the stride by which a fore foot's touchdown
+  follows the ipsilateral hind foot's; 0.5 in a trot, < 0.5 in lateral- and > 0.5 in
+  diagonal-sequence gaits. The median over both sides.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gaitsim.analysis.gaits import LF, LH, RF, RH
+
+LEGS = ("LF", "RF", "LH", "RH")
+MIN_AIR = 0.08  # s: shorter airs are impact bounces (see above)
+
+# The footfall order each gait name implies when the feet land in their swing order (paper Fig. 5c).
+FOOTFALL_ORDER = {
+    "trot": "(LF+RH)-(RF+LH)",
+    "LS-walk": "LF-RH-RF-LH",
+    "DS-walk": "LF-LH-RF-RH",
+    "R-canter": "(LF+RH)-RF-LH",
+    "L-canter": "LF-RH-(RF+LH)",
+    "U-canter-1": "(LF+RH)-LH-RF",
+    "U-canter-2": "LF-(RF+LH)-RH",
+    "RT-gallop": "LF-RF-LH-RH",
+    "LT-gallop": "LF-RH-LH-RF",
+}
+
+
+def touchdowns(contact: np.ndarray, time: np.ndarray, min_air: float = MIN_AIR) -> list[np.ndarray]:
+    """Per leg: the times a foot lands after at least ``min_air`` s off the ground."""
+    c = np.asarray(contact, dtype=bool)
+    out = []
+    for j in range(c.shape[1]):
+        on = np.flatnonzero(~c[:-1, j] & c[1:, j]) + 1
+        off = np.flatnonzero(c[:-1, j] & ~c[1:, j]) + 1
+        keep = []
+        for i in on:
+            before = off[off < i]
+            if len(before) and time[i] - time[before[-1]] >= min_air:
+                keep.append(time[i])
+        out.append(np.asarray(keep, dtype=float))
+    return out
+
+
+def order_string(offsets: dict[str, float], together: float) -> str:
+    """Cyclic landing order read from LF, e.g. '(LF+RH)-RF-LH', from phase offsets in [0, 1)."""
+    legs = sorted(offsets, key=lambda k: offsets[k])
+    phases = [offsets[k] for k in legs]
+    groups = [[legs[0]]]
+    for k, a, b in zip(legs[1:], phases[:-1], phases[1:]):
+        if b - a < together:
+            groups[-1].append(k)
+        else:
+            groups.append([k])
+    if len(groups) > 1 and phases[0] + 1.0 - phases[-1] < together:   # the cycle closes on LF's group
+        groups[0] = groups.pop() + groups[0]
+    start = next(i for i, g in enumerate(groups) if "LF" in g)
+    groups = groups[start:] + groups[:start]
+    fmt = [g[0] if len(g) == 1 else "(" + "+".join(sorted(g, key=LEGS.index)) + ")" for g in groups]
+    return "-".join(fmt)
+
+
+def stride_footfalls(td: list[np.ndarray], t0: float, t1: float, together: float) -> tuple[str, float]:
+    """(footfall order, diagonality) of the stride opened by LF's first touchdown in [t0, t1).
+
+    The stride runs from that touchdown to LF's next one; each other foot's first touchdown in
+    that interval gives its phase. ('none', nan) when a touchdown is missing."""
+    lf = td[LF][td[LF] >= t0]
+    if len(lf) < 2 or lf[0] >= t1:
+        return "none", float("nan")
+    a, b = lf[0], lf[1]
+    period = b - a
+    offsets = {"LF": 0.0}
+    for leg, j in (("RF", RF), ("LH", LH), ("RH", RH)):
+        t = td[j][(td[j] >= a) & (td[j] < b)]
+        if len(t) == 0:
+            return "none", float("nan")
+        offsets[leg] = float((t[0] - a) / period)
+    # fore after ipsilateral hind: LH -> LF (LF at 0 and 1), RH -> RF
+    diag = np.median([1.0 - offsets["LH"], (offsets["RF"] - offsets["RH"]) % 1.0])
+    return order_string(offsets, together), float(diag)
