@@ -5,8 +5,9 @@ flexor activation. This module reads only ``legs/contact``, so it is an independ
 the animal-gait names also hold for the footfalls a biomechanist would film:
 
 - **touchdowns**: a foot's contact starting after it was off the ground for at least
-  ``MIN_AIR`` s. Rigid contacts bounce on impact (airs of 2-60 ms in the reproduction's canters
-  and trots); a swing keeps the foot up 100-200 ms, and no air lasts 80-100 ms there.
+  ``MIN_AIR`` s. Rigid contacts bounce on impact: in the reproduction's episodes airs shorter
+  than 60 ms are bounces, swings keep a foot up 90-200 ms, and no air lasts 80-90 ms
+  (docs/analysis.md).
 - **footfall order** of a stride: the other three feet's touchdowns after an LF touchdown, in
   the order they land within one stride (the cycle read from LF, as the paper writes its swing
   orders); feet landing within ``together`` of a stride of their neighbour are joined with '+'.
