@@ -14,7 +14,7 @@ import typer
 from gaitsim_cli.common import EXIT_FAILED, fail, warn
 
 COLUMNS = ["file", "status", "speed_target", "speed", "stride_period", "duty_factor", "flight_fraction",
-           "lag1", "lag2", "gait", "steady", "tilt_pair1", "tilt_pair2"]
+           "lag1", "lag2", "gait", "steady", "footfall_order", "tilt_pair1", "tilt_pair2"]
 
 
 def classify(
