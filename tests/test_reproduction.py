@@ -92,6 +92,9 @@ def test_both_canter_leads_at_the_same_parameters():
     rows = [gait("speed=1.4", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in range(6, 12)]
     steady = {r["gait"] for r in rows if r["steady"]}
     assert {"R-canter", "L-canter"} <= steady, steady
+    # and by their feet: (LF+RH)-RF-LH, LF-RH-(RF+LH)
+    assert all(r["footfall_match"] > 0.8 for r in rows if r["steady"] and "canter" in r["gait"]), \
+        [(r["gait"], r["footfall_order"]) for r in rows]
 
 
 @pytest.mark.slow
@@ -99,6 +102,7 @@ def test_gallop_holds_near_the_top_speed():
     """At 2.4 m/s target (about 2.38 m/s measured) every seed gallops: no return to canters or trot."""
     rows = [gait("speed=2.4", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in range(4)]
     assert all(r["gait"] in ("RT-gallop", "LT-gallop") and r["steady"] for r in rows), [r["gait"] for r in rows]
+    assert all(r["footfall_order"] == FOOTFALL_ORDER[r["gait"]] for r in rows), [r["footfall_order"] for r in rows]
     assert min(r["speed"] for r in rows) > 2.3
 
 
