@@ -20,6 +20,7 @@ import pandas as pd
 import yaml
 
 from gaitsim.analysis.events import swing_onsets
+from gaitsim.analysis.footfalls import FOOTFALL_ORDER, footfall_gait, stride_footfalls, touchdowns
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize, timeline_runs
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
@@ -71,8 +72,11 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
             st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
             windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
             chosen = windows.get(a.late_stance) or stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
+            td = touchdowns(traces["legs/contact"], time)
             for i, (s_, tl) in enumerate(zip(st, chosen)):
+                feet = stride_footfalls(td, s_.start, s_.start + s_.period, a.level_threshold)[0]
                 row = {"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
+                       "footfall_gait": footfall_gait(feet),
                        "episode_gait": s.get("gait"), "episode_steady": bool(s.get("steady")),
                        "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
                        "pitch_pair1": tl[2], "pitch_pair2": tl[3],
@@ -162,14 +166,38 @@ def _fmt(v, digits=2):
     return "-" if v is None or (isinstance(v, float) and not np.isfinite(v)) else f"{v:.{digits}f}"
 
 
-def _footfalls(e: pd.DataFrame) -> str:
-    """The most common footfall order over a gait's episodes, and the share of their strides whose
-    feet land in the order the gait's name implies (over all their strides)."""
-    if "footfall_order" not in e:
+def _footfalls(g: str, e: pd.DataFrame) -> str:
+    """The footfall order gait ``g``'s name implies, and the share of its episodes' strides (those
+    in which every foot landed once) whose feet land in that order."""
+    if "footfall_match" not in e:
         return "-"
-    w = e.gait_strides.where(np.isfinite(e.footfall_match), 0)
-    share = (e.footfall_match.fillna(0) * w).sum() / max(1, w.sum())
-    return f"{e.footfall_order.mode().iloc[0]} ({100 * share:.0f}%)"
+    n = e.footfall_strides.fillna(0)
+    share = (e.footfall_match.fillna(0) * n).sum() / max(1, n.sum())
+    return f"{FOOTFALL_ORDER[g]}: {100 * share:.0f}% of {int(n.sum())}"
+
+
+def _diagonality(e: pd.DataFrame) -> str:
+    if "diagonality_left" not in e:
+        return "-"
+    return f"{_fmt(e.diagonality_left.median())} / {_fmt(e.diagonality_right.median())}"
+
+
+def footfall_crosstab(st: pd.DataFrame) -> str:
+    """Markdown: every stride of the constant-speed k2 > 0 episodes, named from its swing onsets
+    (rows) and from its footfall order alone (columns; 'other': an order no gait name implies)."""
+    if st.empty or "footfall_gait" not in st:
+        return "(no strides)\n"
+    cols = [g for g in GAITS if (st.footfall_gait == g).any()] + \
+        [c for c in ("other", "none") if (st.footfall_gait == c).any()]
+    lines = ["| by swing onsets \\ by footfalls | " + " | ".join(cols) + " | strides | same name |",
+             "|---|" + "---|" * (len(cols) + 2)]
+    for g in [g for g in GAITS if (st.gait == g).any()]:
+        d = st[st.gait == g]
+        counts = d.footfall_gait.value_counts()
+        same = int(counts.get(g, 0))
+        lines.append(f"| {g} | " + " | ".join(str(int(counts.get(c, 0))) or "0" for c in cols)
+                     + f" | {len(d)} | {100 * same / len(d):.0f}% |")
+    return "\n".join(lines) + "\n"
 
 
 def gait_stats(df: pd.DataFrame) -> str:
@@ -177,7 +205,7 @@ def gait_stats(df: pd.DataFrame) -> str:
     d = df[(~df.ramp) & (df.k2 > 0) & df.steady.astype(bool) & (df.status == "ok")]
     lines = ["| gait | episodes | seeds | speed range [m/s] | stride period [s] | duty factor | flight fraction "
              "| lag pair1 (RF/LH) | lag pair2 (LF/RH) | leg:body (episodes) | pitch 1x / 2x [deg] "
-             "| footfall order (strides as named) | diagonality |",
+             "| footfall order as named: strides | diagonality left / right |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for g in GAITS:
         e = d[d.gait == g]
@@ -191,7 +219,7 @@ def gait_stats(df: pd.DataFrame) -> str:
             f"| {_fmt(e.duty_factor.median())} | {_fmt(e.flight_fraction.min())}-{_fmt(e.flight_fraction.max())} "
             f"| {_fmt(e.lag1.median())} | {_fmt(e.lag2.median())} | {rhythm} "
             f"| {_fmt(np.degrees(e.pitch_1x.median()))} / {_fmt(np.degrees(e.pitch_2x.median()))} "
-            f"| {_footfalls(e)} | {_fmt(e.diagonality.median()) if 'diagonality' in e else '-'} |")
+            f"| {_footfalls(g, e)} | {_diagonality(e)} |")
     return "\n".join(lines) + "\n"
 
 
@@ -325,6 +353,13 @@ def build_report(name: str, out: str | Path) -> Path:
                                        "\n## The level threshold (sensitivity; the tables above use the "
                                        "configured one)\n\n" + thr)
     stats = gait_stats(df)
+    if not st.empty:
+        fb_strides = st[st.k2 > 0]
+        stats += ("\n## Every stride named twice: by swing onsets and by footfalls\n\n"
+                  "All strides after the warm-up of the constant-speed k2 > 0 episodes (steady or not). "
+                  "Rows: the name from the CPG's swing onsets (the paper's); columns: the gait whose name "
+                  "implies the stride's footfall order (docs/analysis.md); 'other': an order no name implies, "
+                  "'none': a foot did not land exactly once.\n\n" + footfall_crosstab(fb_strides))
     (out / "gait_stats.md").write_text(stats)
     seq = ramp_sequences(ramps)
     (out / "ramps.md").write_text(seq)

@@ -2,31 +2,46 @@
 import numpy as np
 import pytest
 
-from gaitsim.analysis.footfalls import FOOTFALL_ORDER, order_string, stride_footfalls, touchdowns
+from gaitsim.analysis.footfalls import (FOOTFALL_ORDER, MIN_AIR, circular_mean, footfall_gait, order_string,
+                                        stride_footfalls, touchdowns)
 from tests.test_analysis import IDEAL, synthetic_swing
 
 
-def contact_of(gait, **kw):
+def contact_of(phases, **kw):
     """Feet on the ground except during their swing (equal swing times: feet land in swing order)."""
-    t, swing = synthetic_swing(IDEAL[gait], **kw)
+    t, swing = synthetic_swing(phases, **kw)
     return t, ~swing
+
+
+def feet(phases):
+    t, contact = contact_of(phases)
+    td = touchdowns(contact, t)
+    return [stride_footfalls(td, t0, t0 + 0.6, 0.05) for t0 in np.arange(1.0, 10.0, 0.6)]
 
 
 @pytest.mark.parametrize("gait", list(IDEAL))
 def test_each_gait_lands_in_the_order_its_name_implies(gait):
-    t, contact = contact_of(gait)
-    td = touchdowns(contact, t)
-    orders = {stride_footfalls(td, t0, t0 + 0.6, 0.05)[0] for t0 in np.arange(1.0, 10.0, 0.6)}
+    orders = {o for o, _, _ in feet(IDEAL[gait])}
     assert orders == {FOOTFALL_ORDER[gait]}
+    assert footfall_gait(FOOTFALL_ORDER[gait]) == gait
 
 
-@pytest.mark.parametrize("gait,expected", [("trot", 0.5), ("LS-walk", 0.3), ("DS-walk", 0.7)])
-def test_diagonality_is_hildebrands(gait, expected):
+@pytest.mark.parametrize("gait,left,right", [
+    ("trot", 0.5, 0.5), ("LS-walk", 0.3, 0.3), ("DS-walk", 0.7, 0.7),
+    ("R-canter", 0.3, 0.5), ("U-canter-2", 0.5, 0.7), ("RT-gallop", 0.3, 0.7)])
+def test_diagonality_is_hildebrands_on_each_side(gait, left, right):
     """Fore touchdown after the ipsilateral hind one: 0.5 trot, < 0.5 lateral, > 0.5 diagonal sequence."""
-    t, contact = contact_of(gait)
-    td = touchdowns(contact, t)
-    d = [stride_footfalls(td, t0, t0 + 0.6, 0.05)[1] for t0 in np.arange(1.0, 10.0, 0.6)]
-    assert np.allclose(d, expected, atol=0.01)
+    d = np.array([(l, r) for _, l, r in feet(IDEAL[gait])])
+    assert np.allclose(d[:, 0], left, atol=0.01) and np.allclose(d[:, 1], right, atol=0.01)
+
+
+def test_a_pace_has_diagonality_near_zero_not_a_trots_half():
+    """LF and LH land together: diagonality 0 (= 1 on the circle), however the sides are averaged."""
+    for lh in (-0.01, 0.0, 0.01):
+        both = [x for _, l, r in feet((0, 0.5, lh, 0.5 + lh)) for x in (l, r)]
+        m = circular_mean(both)
+        assert min(m, 1 - m) < 0.02, (lh, m)
+    assert footfall_gait(feet((0, 0.5, 0.0, 0.5))[0][0]) == "other"   # (LF+LH)-(RF+RH) is no paper gait
 
 
 def test_impact_bounces_are_not_touchdowns():
@@ -34,8 +49,11 @@ def test_impact_bounces_are_not_touchdowns():
     c = np.ones((len(t), 4), bool)
     c[(t >= 0.5) & (t < 0.65), 0] = False          # a 150 ms swing: lands at 0.65 s
     c[(t >= 0.67) & (t < 0.69), 0] = False         # then a 20 ms bounce
+    c[(t >= 0.80) & (t < 0.86), 0] = False         # and a 60 ms one
+    c[(t >= 1.00) & (t < 1.09), 1] = False         # RF: a 90 ms swing counts
     td = touchdowns(c, t)
-    assert np.allclose(td[0], [0.65]) and all(len(x) == 0 for x in td[1:])
+    assert np.allclose(td[0], [0.65]) and np.allclose(td[1], [1.09]) and len(td[2]) == len(td[3]) == 0
+    assert 0.06 < MIN_AIR < 0.09
 
 
 def test_feet_landing_together_across_the_cycle_start_are_one_group():
@@ -45,9 +63,14 @@ def test_feet_landing_together_across_the_cycle_start_are_one_group():
     assert order_string({"LF": 0.0, "RF": 0.5, "LH": 0.72, "RH": 0.22}, 0.05) == "LF-RH-RF-LH"
 
 
-def test_a_missing_touchdown_gives_no_order():
-    t, contact = contact_of("trot")
+def test_a_missing_or_doubled_touchdown_gives_no_order():
+    t, contact = contact_of(IDEAL["trot"])
     contact[:, 2] = True                              # LH never lifts
+    order, left, right = stride_footfalls(touchdowns(contact, t), 1.0, 1.6, 0.05)
+    assert order == "none" and np.isnan(left) and np.isnan(right)
+    t, contact = contact_of(IDEAL["trot"])
+    i = np.flatnonzero(contact[:, 1] & (t > 1.75))[0]  # RF: an extra 100 ms air in the middle of a stance
+    contact[i:i + 50, 1] = False
     td = touchdowns(contact, t)
-    order, diag = stride_footfalls(td, 1.0, 1.6, 0.05)
-    assert order == "none" and np.isnan(diag)
+    doubled = [stride_footfalls(td, t0, t0 + 0.6, 0.05)[0] for t0 in np.arange(1.0, 3.0, 0.6)]
+    assert "none" in doubled and doubled.count("(LF+RH)-(RF+LH)") >= 2

@@ -33,7 +33,8 @@ def test_slow_walk_needs_load_feedback():
     # the feet agree with the swing onsets: the walk's footfall order and Hildebrand's diagonality
     assert with_fb["footfall_order"] == FOOTFALL_ORDER[with_fb["gait"]]
     assert (with_fb["diagonality"] < 0.45) if with_fb["gait"] == "LS-walk" else (with_fb["diagonality"] > 0.55)
-    assert abs(without["diagonality"] - 0.5) < 0.05   # a trot by its feet too (measured: 0.54, hind feet land first)
+    assert without["footfall_order"] == FOOTFALL_ORDER["trot"]
+    assert abs(without["diagonality"] - 0.5) < 0.05   # measured 0.54: the pairs' hind feet land a little first
 
 
 def test_fast_gallop_needs_load_feedback():

@@ -1,19 +1,21 @@
 """Gait measures from the feet alone: touchdown order and Hildebrand's diagonality.
 
 The gait names (``gaits``) come from the CPG's swing onsets, as the paper orders its gaits by
-flexor activation. This module reads only ``legs/contact``, so it is an independent check that
-the animal-gait names also hold for the footfalls a biomechanist would film:
+flexor activation. This module reads the foot contacts (``legs/contact``) instead, a consistency
+check that the animal-gait names also hold for the footfalls a biomechanist would film (it reads
+the strides the swing onsets cut, with the same 0.05 threshold):
 
 - **touchdowns**: a foot's contact starting after it was off the ground for at least
   ``MIN_AIR`` s. Rigid contacts bounce on impact: in the reproduction's episodes airs shorter
   than 60 ms are bounces, swings keep a foot up 90-200 ms, and no air lasts 80-90 ms
   (docs/analysis.md).
-- **footfall order** of a stride: the other three feet's touchdowns after an LF touchdown, in
-  the order they land within one stride (the cycle read from LF, as the paper writes its swing
-  orders); feet landing within ``together`` of a stride of their neighbour are joined with '+'.
+- **footfall order** of a stride: the phases at which the other three feet land between an LF
+  touchdown and the next, read as a cycle from LF (as the paper writes its swing orders); feet
+  landing within ``together`` of a stride of their neighbour are joined with '+'.
 - **diagonality** (Hildebrand 1965): the fraction of the stride by which a fore foot's touchdown
-  follows the ipsilateral hind foot's; 0.5 in a trot, < 0.5 in lateral- and > 0.5 in
-  diagonal-sequence gaits. The median over both sides.
+  follows the ipsilateral hind foot's, per side; 0.5 in a trot, < 0.5 in lateral- and > 0.5 in
+  diagonal-sequence gaits. Hildebrand defined it for symmetrical gaits (walks, trots), where both
+  sides agree; in canters and gallops the two sides differ and are reported apart.
 """
 from __future__ import annotations
 
@@ -72,22 +74,50 @@ def order_string(offsets: dict[str, float], together: float) -> str:
     return "-".join(fmt)
 
 
-def stride_footfalls(td: list[np.ndarray], t0: float, t1: float, together: float) -> tuple[str, float]:
-    """(footfall order, diagonality) of the stride opened by LF's first touchdown in [t0, t1).
+def stride_footfalls(td: list[np.ndarray], t0: float, t1: float, together: float) -> tuple[str, float, float]:
+    """(footfall order, diagonality left, right) of the stride opened by LF's first touchdown in [t0, t1).
 
-    The stride runs from that touchdown to LF's next one; each other foot's first touchdown in
-    that interval gives its phase. ('none', nan) when a touchdown is missing."""
+    The stride runs from that touchdown (phase 0) to LF's next one (phase 1); each other foot's
+    phase comes from its touchdowns within a quarter stride either side of it, which a foot landing
+    once per stride shows once or twice at the same phase (twice when it lands with LF: the
+    strides' periods differ by a few ms). ('none', nan, nan) when a foot does not land, or lands at
+    two phases more than ``together`` apart (twice in the stride)."""
+    none = ("none", float("nan"), float("nan"))
     lf = td[LF][td[LF] >= t0]
     if len(lf) < 2 or lf[0] >= t1:
-        return "none", float("nan")
+        return none
     a, b = lf[0], lf[1]
     period = b - a
     offsets = {"LF": 0.0}
     for leg, j in (("RF", RF), ("LH", LH), ("RH", RH)):
-        t = td[j][(td[j] >= a) & (td[j] < b)]
+        t = td[j][(td[j] >= a - period / 4) & (td[j] < b + period / 4)]
         if len(t) == 0:
-            return "none", float("nan")
-        offsets[leg] = float((t[0] - a) / period)
-    # fore after ipsilateral hind: LH -> LF (LF at 0 and 1), RH -> RF
-    diag = np.median([1.0 - offsets["LH"], (offsets["RF"] - offsets["RH"]) % 1.0])
-    return order_string(offsets, together), float(diag)
+            return none
+        ph = ((t - a) / period) % 1.0
+        m = circular_mean(ph)
+        if np.any(np.abs((ph - m + 0.5) % 1.0 - 0.5) >= together):
+            return none
+        offsets[leg] = m
+    # fore touchdown after the ipsilateral hind one, as a phase in [0, 1): LH -> LF (LF at 0), RH -> RF
+    left = (-offsets["LH"]) % 1.0
+    right = (offsets["RF"] - offsets["RH"]) % 1.0
+    return order_string(offsets, together), float(left), float(right)
+
+
+def circular_mean(phases) -> float:
+    """Mean of phases in [0, 1) on the circle (0.99 and 0.01 average to 0, not 0.5); nan if none."""
+    v = np.asarray([p for p in phases if np.isfinite(p)], dtype=float)
+    if len(v) == 0:
+        return float("nan")
+    ang = np.angle(np.mean(np.exp(2j * np.pi * v)))
+    return float((ang / (2 * np.pi)) % 1.0)
+
+
+def footfall_gait(order: str) -> str:
+    """The gait whose name implies this footfall order; 'other' for any other order, 'none' for none."""
+    if order == "none":
+        return "none"
+    return FOOTFALL_GAIT.get(order, "other")
+
+
+FOOTFALL_GAIT = {v: k for k, v in FOOTFALL_ORDER.items()}

@@ -8,7 +8,7 @@ import numpy as np
 import yaml
 
 from gaitsim.analysis.events import swing_onsets
-from gaitsim.analysis.footfalls import FOOTFALL_ORDER, stride_footfalls, touchdowns
+from gaitsim.analysis.footfalls import FOOTFALL_ORDER, circular_mean, stride_footfalls, touchdowns
 from gaitsim.analysis.gaits import episode_gait, strides
 from gaitsim.analysis.tilt import stride_tilts
 from gaitsim.config import AnalysisConfig
@@ -106,11 +106,14 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     # the same strides read from the feet alone (an independent check on the swing-onset name)
     td = touchdowns(traces["legs/contact"], time)
     feet = [stride_footfalls(td, s.start, s.start + s.period, a.level_threshold) for s in mine]
-    orders = [o for o, _ in feet if o != "none"]
+    orders = [o for o, _, _ in feet if o != "none"]
     row["footfall_order"] = Counter(orders).most_common(1)[0][0] if orders else "none"
+    row["footfall_strides"] = len(orders)   # the gait's strides in which every foot landed once
     row["footfall_match"] = (sum(o == FOOTFALL_ORDER.get(gait) for o in orders) / len(orders)
                              if orders else float("nan"))
-    row["diagonality"] = _median([d for _, d in feet])
+    row["diagonality_left"] = circular_mean([l for _, l, _ in feet])
+    row["diagonality_right"] = circular_mean([r for _, _, r in feet])
+    row["diagonality"] = circular_mean([x for _, l, r in feet for x in (l, r)])
     pitch = traces["body/pitch"]
     row["pitch_mean"] = float(pitch[sel].mean())
     row["pitch_amplitude"] = float(np.percentile(pitch[sel], 95) - np.percentile(pitch[sel], 5)) / 2
