@@ -35,6 +35,13 @@ def test_tiny_paper_sweep_builds_the_report(tmp_path):
     share = table.split("predicts from the measured tilts: ")[1].split(".")[0]
     assert f"| 0.005 (0.29 deg) | {share} |" in table, share
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
+    # every stride named twice: the cross-table's rows add up to the k2 > 0 constant-speed strides
+    stats = (out / "gait_stats.md").read_text()
+    cross = stats.split("## Every stride named twice")[1]
+    rows = [line.split("|") for line in cross.splitlines() if line.startswith("| ") and "by swing onsets" not in line]
+    assert rows and all(sum(int(c) for c in r[2:-3]) == int(r[-3]) for r in rows), rows
+    fb = summary[(summary.k2 > 0) & ~summary.ramp]
+    assert sum(int(r[-3]) for r in rows) == fb.strides.sum()
     assert (out / "fig_gait_vs_speed.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -59,6 +66,13 @@ def test_report_of_ramps_only(tmp_path):
 """)
     assert summary.ramp.all()
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
+    # every stride named twice: the cross-table's rows add up to the k2 > 0 constant-speed strides
+    stats = (out / "gait_stats.md").read_text()
+    cross = stats.split("## Every stride named twice")[1]
+    rows = [line.split("|") for line in cross.splitlines() if line.startswith("| ") and "by swing onsets" not in line]
+    assert rows and all(sum(int(c) for c in r[2:-3]) == int(r[-3]) for r in rows), rows
+    fb = summary[(summary.k2 > 0) & ~summary.ramp]
+    assert sum(int(r[-3]) for r in rows) == fb.strides.sum()
     assert (out / "report.md").stat().st_size > 0 and not (out / "fig_gait_vs_speed.png").exists()
 
 
