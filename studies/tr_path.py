@@ -2,6 +2,7 @@
 
     python studies/tr_path.py medium [--csv F]   # Tr changed from the 1.48 m/s point up, 1.08-2.7 m/s
     python studies/tr_path.py top    [--csv F]   # Tr raised from the 1.85 or 2.26 m/s point up, 1.3-2.7 m/s
+    python studies/tr_path.py combined [--csv F] # slower Tr from 1.48 m/s up with a stiffer stance leg there
 
 The paper lists Tr among its seven speed parameters; the shipped path keeps it at the recovered
 0.0473 s at every speed (docs/modelling-choices.md). Faster or slower neurons change how far a
@@ -25,15 +26,26 @@ PATHS = {     # Tr at the eight speed_map points (0.23, 0.46, 0.74, 1.08, 1.48, 
     "gently_from_1.85": [TR] * 5 + [0.052, 0.056, 0.060],
     "slower_from_2.26": [TR] * 6 + [0.055, 0.060],
 }
+# slower neurons from 1.48 m/s up gave an LS-walk pattern at 1.34-1.62 m/s, a stiffer stance leg there
+# gallops earlier (studies/stance_leg_path.py): both together, as (Tr path, stance leg gain path [N/m])
+COMBINED = {
+    "tr55_k1750": ([TR] * 4 + [0.055, 0.060, 0.060, 0.060], [1500] * 4 + [1750, 2000, 2250, 2500]),
+    "tr55_k2000": ([TR] * 4 + [0.055, 0.060, 0.060, 0.060], [1500] * 4 + [2000, 2250, 2500, 2500]),
+    "tr51_k1750": ([TR] * 4 + [0.051, 0.055, 0.058, 0.060], [1500] * 4 + [1750, 2000, 2250, 2500]),
+    "tr51_k1500": ([TR] * 4 + [0.051, 0.055, 0.058, 0.060], [1500] * 6 + [2000, 2500]),
+}
 GRIDS = {
     "medium": (["faster", "fastest", "slower"], [1.08, 1.2, 1.3, 1.4, 1.48, 1.7, 1.85, 2.1, 2.4, 2.7]),
     "top": (["slower_from_1.85", "gently_from_1.85", "slower_from_2.26"],
             [1.3, 1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]),
+    "combined": (list(COMBINED), [1.08, 1.3, 1.48, 1.6, 1.7, 1.85, 2.0, 2.26, 2.4, 2.7]),
 }
 
 
 def one(job: dict) -> dict:
-    trs = [f"speed_map.{i}.tr={v}" for i, v in enumerate(PATHS[job["path"]])]
+    tr, kp = COMBINED[job["path"]] if job["path"] in COMBINED else (PATHS[job["path"]], [])
+    trs = [f"speed_map.{i}.tr={v}" for i, v in enumerate(tr)] + \
+        [f"speed_map.{i}.stance_length_kp={v}" for i, v in enumerate(kp)]
     row = run_overrides(trs + ["feedback.k2=0.07", f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
     row.update(job)
     return row
