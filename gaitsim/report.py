@@ -22,6 +22,7 @@ import yaml
 from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, footfall_gait, stride_footfalls, touchdowns
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
+from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize, timeline_runs
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
@@ -76,7 +77,8 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
             for i, (s_, tl) in enumerate(zip(st, chosen)):
                 feet = stride_footfalls(td, s_.start, s_.start + s_.period, a.level_threshold)[0]
                 row = {"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
-                       "footfall_gait": footfall_gait(feet),
+                       "footfall_gait": footfall_gait(feet), "steady_strides": a.steady_strides,
+                       "level_threshold": a.level_threshold,
                        "episode_gait": s.get("gait"), "episode_steady": bool(s.get("steady")),
                        "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
                        "pitch_pair1": tl[2], "pitch_pair2": tl[3],
@@ -180,24 +182,6 @@ def _diagonality(e: pd.DataFrame) -> str:
     if "diagonality_left" not in e:
         return "-"
     return f"{_fmt(e.diagonality_left.median())} / {_fmt(e.diagonality_right.median())}"
-
-
-def footfall_crosstab(st: pd.DataFrame) -> str:
-    """Markdown: every stride of the constant-speed k2 > 0 episodes, named from its swing onsets
-    (rows) and from its footfall order alone (columns; 'other': an order no gait name implies)."""
-    if st.empty or "footfall_gait" not in st:
-        return "(no strides)\n"
-    cols = [g for g in GAITS if (st.footfall_gait == g).any()] + \
-        [c for c in ("other", "none") if (st.footfall_gait == c).any()]
-    lines = ["| by swing onsets \\ by footfalls | " + " | ".join(cols) + " | strides | same name |",
-             "|---|" + "---|" * (len(cols) + 2)]
-    for g in [g for g in GAITS if (st.gait == g).any()]:
-        d = st[st.gait == g]
-        counts = d.footfall_gait.value_counts()
-        same = int(counts.get(g, 0))
-        lines.append(f"| {g} | " + " | ".join(str(int(counts.get(c, 0))) or "0" for c in cols)
-                     + f" | {len(d)} | {100 * same / len(d):.0f}% |")
-    return "\n".join(lines) + "\n"
 
 
 def gait_stats(df: pd.DataFrame) -> str:
@@ -360,6 +344,11 @@ def build_report(name: str, out: str | Path) -> Path:
                   "Rows: the name from the CPG's swing onsets (the paper's); columns: the gait whose name "
                   "implies the stride's footfall order (docs/analysis.md); 'other': an order no name implies, "
                   "'none': a foot did not land exactly once.\n\n" + footfall_crosstab(fb_strides))
+        stats += ("\n## The names at other level thresholds\n\n"
+                  "Steady episodes of each gait (constant speed, k2 > 0) were a pair 'level' below another lag "
+                  "threshold than the configured one (same strides and lags, renamed; docs/analysis.md).\n\n"
+                  + level_threshold_sensitivity(fb_strides, int(fb_strides.steady_strides.iloc[0]),
+                                                configured=float(fb_strides.level_threshold.iloc[0])))
     (out / "gait_stats.md").write_text(stats)
     seq = ramp_sequences(ramps)
     (out / "ramps.md").write_text(seq)

@@ -138,3 +138,16 @@ def test_swing_onsets_are_refined_below_the_record_step():
     assert np.allclose(got, t_on, atol=1e-9)
     coarse = np.array([o[0] for o in swing_onsets({"time": t, "legs/swing": yf > 0})])  # no flexor trace
     assert np.all(coarse > t_on) and np.all(coarse - t_on < 0.002 + 1e-12)
+
+
+def test_level_threshold_sensitivity_renames_from_the_lags():
+    """A canter whose in-phase pair lags 0.045: R-canter at the 0.05 threshold, RT-gallop at 0.04."""
+    import pandas as pd
+    from gaitsim.analysis.robustness import level_threshold_sensitivity, relabel_episodes
+    st = pd.DataFrame({"file": ["a"] * 12 + ["b"] * 12, "lag1": [0.15] * 12 + [0.0] * 12,
+                       "lag2": [-0.045] * 12 + [0.01] * 12})
+    assert relabel_episodes(st, 0.05, 10).set_index("file").gait.to_dict() == {"a": "R-canter", "b": "trot"}
+    assert relabel_episodes(st, 0.04, 10).set_index("file").gait.to_dict() == {"a": "RT-gallop", "b": "trot"}
+    md = level_threshold_sensitivity(st, 10, thresholds=(0.04, 0.05))
+    assert "| R-canter | 0 | 1 |" in md and "| RT-gallop | 1 | 0 |" in md and "| trot | 1 | 1 |" in md
+    assert relabel_episodes(st, 0.05, 13).steady.sum() == 0     # 12 strides are not 13 in a row

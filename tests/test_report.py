@@ -37,11 +37,19 @@ def test_tiny_paper_sweep_builds_the_report(tmp_path):
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
     # every stride named twice: the cross-table's rows add up to the k2 > 0 constant-speed strides
     stats = (out / "gait_stats.md").read_text()
-    cross = stats.split("## Every stride named twice")[1]
+    cross = stats.split("## Every stride named twice")[1].split("\n## ")[0]
     rows = [line.split("|") for line in cross.splitlines() if line.startswith("| ") and "by swing onsets" not in line]
     assert rows and all(sum(int(c) for c in r[2:-3]) == int(r[-3]) for r in rows), rows
     fb = summary[(summary.k2 > 0) & ~summary.ramp]
     assert sum(int(r[-3]) for r in rows) == fb.strides.sum()
+    # the level-threshold table's configured column repeats the episodes' own steady gaits
+    sens = stats.split("## The names at other level thresholds")[1]
+    head = next(line for line in sens.splitlines() if line.startswith("| gait"))
+    col = [c.strip() for c in head.split("|")].index("0.05 (configured)")
+    for line in sens.splitlines():
+        cells = [c.strip() for c in line.split("|")]
+        if len(cells) > col and cells[1] in set(fb.gait):
+            assert int(cells[col]) == int((fb.steady & (fb.gait == cells[1])).sum()), line
     assert (out / "fig_gait_vs_speed.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
@@ -66,13 +74,6 @@ def test_report_of_ramps_only(tmp_path):
 """)
     assert summary.ramp.all()
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
-    # every stride named twice: the cross-table's rows add up to the k2 > 0 constant-speed strides
-    stats = (out / "gait_stats.md").read_text()
-    cross = stats.split("## Every stride named twice")[1]
-    rows = [line.split("|") for line in cross.splitlines() if line.startswith("| ") and "by swing onsets" not in line]
-    assert rows and all(sum(int(c) for c in r[2:-3]) == int(r[-3]) for r in rows), rows
-    fb = summary[(summary.k2 > 0) & ~summary.ramp]
-    assert sum(int(r[-3]) for r in rows) == fb.strides.sum()
     assert (out / "report.md").stat().st_size > 0 and not (out / "fig_gait_vs_speed.png").exists()
 
 

@@ -1,0 +1,63 @@
+"""Checks on the gait names themselves, from the per-stride table of a report (``report.collect``).
+
+- ``footfall_crosstab``: every stride named twice, from its swing onsets (the paper's names) and
+  from its footfall order alone (``footfalls``);
+- ``level_threshold_sensitivity``: how many steady episodes of each gait there would be were the
+  lag threshold that separates "level" from a split pair another value (a reading aid: the
+  configured threshold is not re-tuned to it).
+"""
+from __future__ import annotations
+
+import pandas as pd
+
+from gaitsim.analysis.gaits import GAITS, gait_name, longest_run
+
+LEVEL_THRESHOLDS = (0.03, 0.04, 0.05, 0.06, 0.07)   # fraction of a stride
+
+
+def footfall_crosstab(st: pd.DataFrame) -> str:
+    """Markdown: strides named from their swing onsets (rows) and from their footfall order alone
+    (columns; 'other': an order no gait name implies, 'none': a foot did not land exactly once)."""
+    if st.empty or "footfall_gait" not in st:
+        return "(no strides)\n"
+    cols = [g for g in GAITS if (st.footfall_gait == g).any()] + \
+        [c for c in ("other", "none") if (st.footfall_gait == c).any()]
+    lines = ["| by swing onsets \\ by footfalls | " + " | ".join(cols) + " | strides | same name |",
+             "|---|" + "---|" * (len(cols) + 2)]
+    for g in [g for g in GAITS if (st.gait == g).any()]:
+        d = st[st.gait == g]
+        counts = d.footfall_gait.value_counts()
+        same = int(counts.get(g, 0))
+        lines.append(f"| {g} | " + " | ".join(str(int(counts.get(c, 0))) for c in cols)
+                     + f" | {len(d)} | {100 * same / len(d):.0f}% |")
+    return "\n".join(lines) + "\n"
+
+
+def relabel_episodes(st: pd.DataFrame, threshold: float, steady_strides: int) -> pd.DataFrame:
+    """Per episode (file): the gait held longest when the strides' lags are named with ``threshold``,
+    and whether it held ``steady_strides`` in a row (as ``gaits.episode_gait`` does)."""
+    rows = []
+    for f, d in st.groupby("file", sort=False):
+        labels = [gait_name(a, b, threshold) for a, b in zip(d.lag1, d.lag2)]
+        g, run = longest_run(labels)
+        rows.append({"file": f, "gait": g, "steady": run >= steady_strides})
+    return pd.DataFrame(rows)
+
+
+def level_threshold_sensitivity(st: pd.DataFrame, steady_strides: int,
+                                thresholds=LEVEL_THRESHOLDS, configured: float = 0.05) -> str:
+    """Markdown: steady episodes per gait (rows) at each level threshold (columns)."""
+    if st.empty:
+        return "(no strides)\n"
+    counts = {}
+    for th in thresholds:
+        e = relabel_episodes(st, th, steady_strides)
+        counts[th] = e[e.steady].gait.value_counts()
+    head = [f"{th:g}" + (" (configured)" if abs(th - configured) < 1e-12 else "") for th in thresholds]
+    lines = ["| gait | " + " | ".join(head) + " |", "|---|" + "---|" * len(thresholds)]
+    for g in GAITS:
+        cells = [str(int(counts[th].get(g, 0))) for th in thresholds]
+        lines.append(f"| {g} | " + " | ".join(cells) + " |")
+    lines.append("| not steady | " + " | ".join(
+        str(st.file.nunique() - int(counts[th].sum())) for th in thresholds) + " |")
+    return "\n".join(lines) + "\n"
