@@ -4,6 +4,7 @@
     python studies/body_bands.py edge   [--csv F]   # the bodies that trot past 1.45 m/s, finely over their edge
     python studies/body_bands.py wide   [--csv F]   # hips +-0.18-0.24 m on short torsos
     python studies/body_bands.py h15    [--csv F]   # hips +-0.15 m: its canter band and top, seeds 0-11
+    python studies/body_bands.py narrow [--csv F]   # hips +-0.10/0.11 m: the other side of the trade
 
 On the shipped body the canters sit at 1.24-1.44 m/s and the gallops set in from 1.46, where the
 paper has 2.2 and 2.5 m/s (docs/reproduction.md, section 6): the bands follow the measured speed,
@@ -25,6 +26,9 @@ GRIDS = {   # (hip_x, torso_length) m, target speeds, seeds
     # wider hips on a short torso moved the edge up (hips +-0.18 m on 0.36 m: canters at 1.8 m/s)
     "wide": ([(0.18, 0.36), (0.21, 0.42), (0.24, 0.48)], [1.08, 1.48, 1.7, 1.85, 2.0, 2.2, 2.4, 2.7], [0, 1]),
     "h15": ([(0.15, 0.50)], [1.5, 1.55, 1.6, 1.65, 2.0, 2.4, 2.7], list(range(12))),
+    # the unusual canters belong to the narrow hips (+-0.12 m; none at +-0.13-0.15): narrower still
+    "narrow": ([(0.10, 0.50), (0.11, 0.50)], [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7],
+               [0, 1, 2, 3]),
 }
 
 
