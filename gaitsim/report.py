@@ -20,7 +20,7 @@ import pandas as pd
 import yaml
 
 from gaitsim.analysis.events import swing_onsets
-from gaitsim.analysis.footfalls import FOOTFALL_ORDER, footfall_gait, stride_footfalls, touchdowns
+from gaitsim.analysis.footfalls import FOOTFALL_ORDER, episode_footfalls, footfall_gait
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize, timeline_runs
@@ -69,15 +69,13 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
             ramps.append({**p, "file": f.name, "status": s.get("status"), "end_time": s.get("end_time"),
                           "timeline": gait_timeline(traces, attrs, a)})
         elif s.get("status") == "ok":
-            time = traces["time"]
             st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
             windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
             chosen = windows.get(a.late_stance) or stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
-            td = touchdowns(traces["legs/contact"], time)
+            feet = episode_footfalls(traces, st, a.level_threshold)
             for i, (s_, tl) in enumerate(zip(st, chosen)):
-                feet = stride_footfalls(td, s_.start, s_.start + s_.period, a.level_threshold)[0]
                 row = {"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
-                       "footfall_gait": footfall_gait(feet), "steady_strides": a.steady_strides,
+                       "footfall_gait": footfall_gait(feet[i][0]), "steady_strides": a.steady_strides,
                        "level_threshold": a.level_threshold,
                        "episode_gait": s.get("gait"), "episode_steady": bool(s.get("steady")),
                        "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
@@ -337,8 +335,8 @@ def build_report(name: str, out: str | Path) -> Path:
                                        "\n## The level threshold (sensitivity; the tables above use the "
                                        "configured one)\n\n" + thr)
     stats = gait_stats(df)
-    if not st.empty:
-        fb_strides = st[st.k2 > 0]
+    fb_strides = st[st.k2 > 0] if not st.empty else st
+    if not fb_strides.empty:
         stats += ("\n## Every stride named twice: by swing onsets and by footfalls\n\n"
                   "All strides after the warm-up of the constant-speed k2 > 0 episodes (steady or not). "
                   "Rows: the name from the CPG's swing onsets (the paper's); columns: the gait whose name "

@@ -97,3 +97,13 @@ def test_gait_example_window_may_use_the_last_strides():
     assert len(strides(swing_onsets(traces), 0.05, t_from=5.0)) == 4
     assert _example_window(traces, attrs, "trot", n_strides=4) == pytest.approx((5.4, 7.8), abs=0.003)
     assert _example_window(traces, attrs, "trot", n_strides=5) is None
+
+
+def test_report_without_load_feedback_episodes(tmp_path):
+    """A sweep of k2 = 0 episodes only: no k2 > 0 strides to cross-tabulate, and no crash for it."""
+    out, summary = paper_report(tmp_path, 3, """
+  - grid: {speed: [1.08], feedback.k2: [0.0]}
+""")
+    assert (summary.k2 == 0).all()
+    stats = (out / "gait_stats.md").read_text()
+    assert "| trot | 0 |" in stats and "Every stride named twice" not in stats

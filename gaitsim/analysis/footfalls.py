@@ -104,6 +104,12 @@ def stride_footfalls(td: list[np.ndarray], t0: float, t1: float, together: float
     return order_string(offsets, together), float(left), float(right)
 
 
+def episode_footfalls(traces: dict, strides_: list, together: float) -> list[tuple[str, float, float]]:
+    """``stride_footfalls`` of every stride (``gaits.Stride``, from its swing-onset start) of a record."""
+    td = touchdowns(traces["legs/contact"], traces["time"])
+    return [stride_footfalls(td, s.start, s.start + s.period, together) for s in strides_]
+
+
 def circular_mean(phases) -> float:
     """Mean of phases in [0, 1) on the circle (0.99 and 0.01 average to 0, not 0.5); nan if none."""
     v = np.asarray([p for p in phases if np.isfinite(p)], dtype=float)

@@ -8,7 +8,7 @@ import numpy as np
 import yaml
 
 from gaitsim.analysis.events import swing_onsets
-from gaitsim.analysis.footfalls import FOOTFALL_ORDER, circular_mean, stride_footfalls, touchdowns
+from gaitsim.analysis.footfalls import FOOTFALL_ORDER, circular_mean, episode_footfalls
 from gaitsim.analysis.gaits import episode_gait, strides
 from gaitsim.analysis.tilt import stride_tilts
 from gaitsim.config import AnalysisConfig
@@ -103,9 +103,8 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     row["lag1"] = _median([s.lag1 for s in mine])
     row["lag2"] = _median([s.lag2 for s in mine])
     row["rf_phase"] = _median([s.rf_phase for s in mine])
-    # the same strides read from the feet alone (an independent check on the swing-onset name)
-    td = touchdowns(traces["legs/contact"], time)
-    feet = [stride_footfalls(td, s.start, s.start + s.period, a.level_threshold) for s in mine]
+    # the same strides read from the feet (a consistency check on the swing-onset name)
+    feet = episode_footfalls(traces, mine, a.level_threshold)
     orders = [o for o, _, _ in feet if o != "none"]
     row["footfall_order"] = Counter(orders).most_common(1)[0][0] if orders else "none"
     row["footfall_strides"] = len(orders)   # the gait's strides in which every foot landed once
