@@ -190,6 +190,13 @@ class Body:
             pb.resetJointState(r, h, hip, 0.0, physicsClientId=c)
             pb.resetJointState(r, k, leg_length - self.min_leg_length, 0.0, physicsClientId=c)
 
+    def kick_pitch_rate(self, delta: float) -> None:
+        """Add ``delta`` rad/s to the pitch rate of the torso and, with it, of every leg (the pitch
+        hinge of the base chain carries them all): an impulsive pitch torque on the whole body."""
+        c, r, j = self.client, self.robot, self.base[2]
+        angle, rate = pb.getJointState(r, j, physicsClientId=c)[:2]
+        pb.resetJointState(r, j, angle, rate + delta, physicsClientId=c)
+
     def standing_height(self, leg_length: float, leg_angle: float = 0.0, pitch: float = 0.0) -> float:
         """Torso height at which the lowest foot just touches flat ground, with every leg at
         ``leg_angle`` from the vertical and the torso pitched by ``pitch`` (nose-down positive)."""

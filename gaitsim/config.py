@@ -190,6 +190,13 @@ class InitialConfig(_Strict):
                                         "the lowest foot touches the ground")
 
 
+class PerturbationConfig(_Strict):
+    """One kick of the whole body's pitch rate, for stability probes (docs/reproduction.md, gap 1)."""
+
+    time: Optional[float] = Field(None, ge=0, description="when the pitch rate is kicked, s (None = never)")
+    pitch_rate: float = Field(0.0, description="added to the body's pitch rate at `time`, rad/s (positive nose-down)")
+
+
 class TerminationConfig(_Strict):
     min_height: float = Field(0.03, description="episode ends as 'fell' when the torso centre is lower, m")
     max_pitch: float = Field(0.8, gt=0, description="episode ends as 'fell' beyond this |pitch|, rad")
@@ -217,6 +224,7 @@ class EpisodeConfig(_Strict):
     physics: PhysicsConfig = PhysicsConfig()
     model: ModelConfig = ModelConfig()
     initial: InitialConfig = InitialConfig()
+    perturbation: PerturbationConfig = PerturbationConfig()
     termination: TerminationConfig = TerminationConfig()
     analysis: AnalysisConfig = AnalysisConfig()
 

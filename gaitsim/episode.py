@@ -71,6 +71,8 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
     varies = cfg.speed_varies
     ramp = isinstance(cfg.speed, SpeedRamp)
     t_fixed = float('inf') if ramp else cfg.initial.startup  # after this the speed parameters are constant
+    kick = cfg.perturbation
+    kick_step = -1 if kick.time is None else int(round(kick.time / dt))
     with Body(cfg) as body:
         st_len = cfg.pd.stance.length_target
         ini = cfg.initial
@@ -86,6 +88,8 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
             t = step * dt
             if varies and t <= t_fixed + dt:
                 params = control_params(cfg, cfg.speed_at(t))
+            if step == kick_step:
+                body.kick_pitch_rate(kick.pitch_rate)
             sen = body.sense()
             if not _finite(sen.x, sen.z, sen.pitch, sen.vx, *sen.hip, *sen.length, *sen.load):
                 status, reason = "diverged", _nonfinite(sen)

@@ -52,6 +52,18 @@ def test_same_seed_same_traces_different_seed_differs():
 SWEEP_CONFIGS = [p for p in CONFIGS if p not in EPISODE_CONFIGS]
 
 
+def test_a_pitch_kick_adds_its_rate_at_its_time_and_nothing_before():
+    """perturbation: the traces match the unkicked run up to the kick, then pitch drifts at +0.5 rad/s."""
+    base = ["duration=1.2", "speed=1.08"]
+    a = run_episode(load_config(ROOT / "configs" / "model.yaml", base))
+    b = run_episode(load_config(ROOT / "configs" / "model.yaml", base + ["perturbation.time=1.0",
+                                                                         "perturbation.pitch_rate=0.5"]))
+    t, d = a.traces["time"], b.traces["body/pitch"] - a.traces["body/pitch"]
+    assert np.array_equal(d[t <= 1.0], np.zeros((t <= 1.0).sum()))
+    i = np.searchsorted(t, 1.01)
+    assert 0.7 * 0.5 * (t[i] - 1.0) < d[i] < 1.3 * 0.5 * (t[i] - 1.0), d[i]   # nose-down, 0.5 rad/s
+
+
 @pytest.mark.filterwarnings("error")
 @pytest.mark.parametrize("path", EPISODE_CONFIGS, ids=lambda p: p.name)
 def test_every_shipped_config_loads_and_steps(path):
