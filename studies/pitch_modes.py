@@ -1,6 +1,7 @@
 """Study: how strongly the k2 = 0 body damps a once-per-stride pitch rhythm (gap 1, measured).
 
-    python studies/pitch_modes.py [--csv F]
+    python studies/pitch_modes.py bodies [--csv F]   # five bodies x six speeds
+    python studies/pitch_modes.py top    [--csv F]   # the top point's stance hip and leg gains, 2.7 m/s
 
 The paper's model pitches once per stride at high speed without load feedback (Fig. 2); ours
 pitches twice per stride at every speed. A kick to the whole body's pitch rate
@@ -29,6 +30,11 @@ BODIES = {
     "Fig. 2 body": ["pd.hip_reference=vertical", "model.geometry.hip_x=0.18", "pd.stance.length_kd=10"],
 }
 SPEEDS = [0.23, 1.08, 1.48, 1.85, 2.26, 2.7]
+# the speed parameters of the top speed_map point (2.70 m/s), on the shipped body
+TOP = {f"top: hip kp {kp}, leg kp {lk}": [f"speed_map.7.stance_hip_kp={kp}", f"speed_map.7.stance_length_kp={lk}"]
+       for kp in (13, 17, 21, 25) for lk in (2000, 2500, 3000)}
+GRIDS = {"bodies": (BODIES, SPEEDS), "top": (TOP, [2.7])}
+SETTINGS = {**BODIES, **TOP}
 
 
 def harmonics(traces) -> tuple[np.ndarray, np.ndarray]:
@@ -59,7 +65,7 @@ def decay_per_stride(excess: np.ndarray, floor: float = 1e-5, n: int = 8) -> flo
 def one(job: dict) -> dict:
     from gaitsim import load_config, run_episode
     from quick import MODEL
-    base = ["feedback.k2=0", f"speed={job['target']}", "seed=0", "duration=20"] + BODIES[job["body"]]
+    base = ["feedback.k2=0", f"speed={job['target']}", "seed=0", "duration=20"] + SETTINGS[job["body"]]
     ref = run_episode(load_config(MODEL, base))
     kicked = run_episode(load_config(MODEL, base + [f"perturbation.time={KICK_TIME}", f"perturbation.pitch_rate={KICK}"]))
     row = dict(job, status=f"{ref.status}/{kicked.status}")
@@ -80,9 +86,11 @@ def one(job: dict) -> dict:
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
+    ap.add_argument("grid", choices=sorted(GRIDS))
     ap.add_argument("--csv")
     args = ap.parse_args()
-    jobs = [dict(body=b, target=v) for b, v in itertools.product(BODIES, SPEEDS)]
+    settings, speeds = GRIDS[args.grid]
+    jobs = [dict(body=b, target=v) for b, v in itertools.product(settings, speeds)]
     import pandas as pd
     from multiprocessing import get_context
     with get_context("spawn").Pool(2) as pool:
