@@ -74,3 +74,14 @@ def test_a_missing_or_doubled_touchdown_gives_no_order():
     td = touchdowns(contact, t)
     doubled = [stride_footfalls(td, t0, t0 + 0.6, 0.05)[0] for t0 in np.arange(1.0, 3.0, 0.6)]
     assert "none" in doubled and doubled.count("(LF+RH)-(RF+LH)") >= 2
+
+
+def test_the_timeline_gives_each_strides_footfall_order(tmp_path):
+    """A short trot: every stride of `classify --timeline` carries its footfall order."""
+    from gaitsim import load_config, run_episode
+    from gaitsim.analysis import gait_timeline
+    from tests.conftest import ROOT
+    r = run_episode(load_config(ROOT / "configs" / "trot.yaml", ["duration=6", "initial.startup=2"]))
+    tl = gait_timeline(r.traces, r.attrs())
+    assert len(tl) >= 10
+    assert {s["footfall_order"] for s in tl[:-1]} == {FOOTFALL_ORDER["trot"]}

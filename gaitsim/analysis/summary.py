@@ -141,14 +141,16 @@ def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = N
     except Exception:
         t_from = 0.0
     out = []
-    for s in strides(onsets, a.level_threshold, t_from=t_from):
+    st = strides(onsets, a.level_threshold, t_from=t_from)
+    for s, (order, _, _) in zip(st, episode_footfalls(traces, st, a.level_threshold)):
         i0, i1 = np.searchsorted(time, [s.start, s.start + s.period])
         i1 = min(i1, len(time) - 1)
         if i1 <= i0:
             continue
         speed = (traces["body/x"][i1] - traces["body/x"][i0]) / (time[i1] - time[i0])
         out.append({"time": s.start, "speed_target": float(traces["body/speed_target"][i0]),
-                    "speed": float(speed), "period": s.period, "lag1": s.lag1, "lag2": s.lag2, "gait": s.gait})
+                    "speed": float(speed), "period": s.period, "lag1": s.lag1, "lag2": s.lag2, "gait": s.gait,
+                    "footfall_order": order})
     return out
 
 
