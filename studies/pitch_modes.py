@@ -19,7 +19,6 @@ import itertools
 
 import numpy as np
 
-from quick import run_study  # studies/ is the script's folder, hence on sys.path
 
 KICK_TIME, KICK = 10.0, 0.5          # s, rad/s
 BODIES = {
@@ -41,15 +40,11 @@ def harmonics(traces) -> tuple[np.ndarray, np.ndarray]:
     """Per stride after 5 s: its start time and its complex once- and twice-per-stride pitch parts."""
     from gaitsim.analysis.events import swing_onsets
     from gaitsim.analysis.gaits import strides
+    from gaitsim.analysis.summary import stride_harmonics
     t, pitch = traces["time"], traces["body/pitch"]
-    rows = []
-    for s in strides(swing_onsets(traces), 0.05, t_from=5.0):
-        sel = (t >= s.start) & (t < s.start + s.period)
-        ph = 2 * np.pi * (t[sel] - s.start) / s.period
-        x = pitch[sel] - pitch[sel].mean()
-        rows.append([s.start] + [2 * np.mean(x * np.exp(-1j * k * ph)) for k in (1, 2)])
-    a = np.array(rows)
-    return a[:, 0].real, a[:, 1:]
+    st = [s for s in strides(swing_onsets(traces), 0.05, t_from=5.0)
+          if ((t >= s.start) & (t < s.start + s.period)).sum() >= 8]
+    return np.array([s.start for s in st]), stride_harmonics(t, pitch, st)
 
 
 def decay_per_stride(excess: np.ndarray, floor: float = 1e-5, n: int = 8) -> float:

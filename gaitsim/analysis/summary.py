@@ -22,23 +22,31 @@ def _analysis_config(attrs: dict) -> AnalysisConfig:
         return AnalysisConfig()
 
 
-def pitch_harmonics(time: np.ndarray, pitch: np.ndarray, strides_: list) -> tuple[float, float]:
-    """Median amplitudes (rad) of the pitch oscillation once per stride (1x) and twice per stride (2x).
+def stride_harmonics(time: np.ndarray, pitch: np.ndarray, strides_: list) -> np.ndarray:
+    """Per stride (rows; strides with fewer than 8 samples left out): the complex once- and
+    twice-per-stride parts of the pitch, phase 0 at the stride's start (its LF swing onset).
 
-    Each stride's pitch is projected on cos/sin of 2 pi k phase, k = 1, 2 (phase 0..1 over the
-    stride). 2x dominating is the paper's 1:2 leg:body rhythm (walks), 1x its 1:1 (gallops).
-    """
-    amps = []
+    Each stride's pitch (less its mean) is projected on exp(-i 2 pi k phase), k = 1, 2; the
+    modulus is the amplitude in rad."""
+    rows = []
     for s in strides_:
         sel = (time >= s.start) & (time < s.start + s.period)
         if sel.sum() < 8:
             continue
         ph = 2 * np.pi * (time[sel] - s.start) / s.period
         x = pitch[sel] - pitch[sel].mean()
-        amps.append([2 * abs(np.mean(x * np.exp(-1j * k * ph))) for k in (1, 2)])
-    if not amps:
+        rows.append([2 * np.mean(x * np.exp(-1j * k * ph)) for k in (1, 2)])
+    return np.array(rows, dtype=complex).reshape(-1, 2)
+
+
+def pitch_harmonics(time: np.ndarray, pitch: np.ndarray, strides_: list) -> tuple[float, float]:
+    """Median amplitudes (rad) of the pitch oscillation once per stride (1x) and twice per stride (2x).
+
+    2x dominating is the paper's 1:2 leg:body rhythm (walks), 1x its 1:1 (gallops)."""
+    h = stride_harmonics(time, pitch, strides_)
+    if len(h) == 0:
         return float("nan"), float("nan")
-    a1, a2 = np.median(np.array(amps), axis=0)
+    a1, a2 = np.median(np.abs(h), axis=0)
     return float(a1), float(a2)
 
 
