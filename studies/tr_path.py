@@ -3,6 +3,7 @@
     python studies/tr_path.py medium [--csv F]   # Tr changed from the 1.48 m/s point up, 1.08-2.7 m/s
     python studies/tr_path.py top    [--csv F]   # Tr raised from the 1.85 or 2.26 m/s point up, 1.3-2.7 m/s
     python studies/tr_path.py combined [--csv F] # slower Tr from 1.48 m/s up with a stiffer stance leg there
+    python studies/tr_path.py slow_end [--csv F] # Tr changed at the slow end only (the walks), 0.23-1.08 m/s
 
 The paper lists Tr among its seven speed parameters; the shipped path keeps it at the recovered
 0.0473 s at every speed (docs/modelling-choices.md). Faster or slower neurons change how far a
@@ -25,6 +26,10 @@ PATHS = {     # Tr at the eight speed_map points (0.23, 0.46, 0.74, 1.08, 1.48, 
     "slower_from_1.85": [TR] * 5 + [0.055, 0.060, 0.060],
     "gently_from_1.85": [TR] * 5 + [0.052, 0.056, 0.060],
     "slower_from_2.26": [TR] * 6 + [0.055, 0.060],
+    # the walks' end (gap 4: the DS-walk is weak and rare): slower or faster neurons when slow
+    "slow_060": [0.060, 0.055, 0.050] + [TR] * 5,
+    "slow_070": [0.070, 0.060, 0.052] + [TR] * 5,
+    "fast_040": [0.040, 0.043, 0.045] + [TR] * 5,
 }
 # slower neurons from 1.48 m/s up gave an LS-walk pattern at 1.34-1.62 m/s, a stiffer stance leg there
 # gallops earlier (studies/stance_leg_path.py): both together, as (Tr path, stance leg gain path [N/m])
@@ -39,6 +44,7 @@ GRIDS = {
     "top": (["slower_from_1.85", "gently_from_1.85", "slower_from_2.26"],
             [1.3, 1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]),
     "combined": (list(COMBINED), [1.08, 1.3, 1.48, 1.6, 1.7, 1.85, 2.0, 2.26, 2.4, 2.7]),
+    "slow_end": (["slow_060", "slow_070", "fast_040"], [0.23, 0.35, 0.46, 0.74, 1.08]),
 }
 
 
@@ -54,5 +60,6 @@ def one(job: dict) -> dict:
 if __name__ == "__main__":
     args = study_args(GRIDS)
     paths, speeds = GRIDS[args.grid]
-    jobs = [dict(path=p, target=t, seed=s) for p, t, s in itertools.product(paths, speeds, range(4))]
+    seeds = range(6) if args.grid == "slow_end" else range(4)
+    jobs = [dict(path=p, target=t, seed=s) for p, t, s in itertools.product(paths, speeds, seeds)]
     run_study(one, jobs, ["path", "target"], args.csv)
