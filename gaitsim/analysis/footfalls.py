@@ -47,12 +47,10 @@ def touchdowns(contact: np.ndarray, time: np.ndarray, min_air: float = MIN_AIR) 
     for j in range(c.shape[1]):
         on = np.flatnonzero(~c[:-1, j] & c[1:, j]) + 1
         off = np.flatnonzero(c[:-1, j] & ~c[1:, j]) + 1
-        keep = []
-        for i in on:
-            before = off[off < i]
-            if len(before) and time[i] - time[before[-1]] >= min_air:
-                keep.append(time[i])
-        out.append(np.asarray(keep, dtype=float))
+        last_off = np.searchsorted(off, on) - 1          # the lift-off before each contact, -1 if none
+        ok = last_off >= 0
+        land = on[ok]
+        out.append(time[land][time[land] - time[off[last_off[ok]]] >= min_air].astype(float))
     return out
 
 
