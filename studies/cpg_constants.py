@@ -1,0 +1,51 @@
+"""Study: the CPG's fixed constants, one at a time (none had been moved before).
+
+    python studies/cpg_constants.py gaits [--csv F]   # k2 = 0.07, seeds 0-1, twelve speeds
+    python studies/cpg_constants.py k2_0  [--csv F]   # k2 = 0, seed 0: does it still trot everywhere?
+
+The Matsuoka constants (Ta, beta, the coupling weights a, b) and the hip-angle feedback gain k1 are
+`[supp?]` values, copied by a third party, and fixed at every speed. A split of a diagonal pair is
+a contest between the load feedback (-k2 x load into the flexor), which the body tilt makes unequal
+within the pair, and what holds the pair together: the hip-angle feedback (k1) that times each
+leg's swing by its own angle, and the coupling (a contralateral, b ipsilateral) that locks the pair
+to the other legs. A stronger hold should need a larger tilt, i.e. a higher speed, to split: the
+lever gap 2 (canters and gallops at lower speeds than the paper's) asks for, with the speed path,
+body and k2 as shipped.
+"""
+from __future__ import annotations
+
+import itertools
+
+from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+
+SETTINGS = ["shipped", "feedback.k1=2", "feedback.k1=4", "feedback.k1=5",
+            "cpg.a=-0.2", "cpg.a=-0.5", "cpg.b=-0.6", "cpg.b=-1.0",
+            "cpg.ta=0.4", "cpg.ta=0.8", "cpg.beta=2.5", "cpg.beta=3.5"]
+SPEEDS = [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]
+# the stronger holds that moved the trot's upper edge up (gaits grid), around that edge, and combined
+STRONGER = ["shipped", "cpg.a=-0.4", "cpg.a=-0.5", "cpg.b=-1.0", "cpg.a=-0.4 cpg.b=-0.9", "cpg.a=-0.5 cpg.b=-1.0",
+            "cpg.ta=0.8"]
+GRIDS = {   # settings, k2, seeds, target speeds
+    "gaits": (SETTINGS, 0.07, [0, 1], SPEEDS),
+    "k1": (["feedback.k1=2.5", "feedback.k1=3.5"], 0.07, [0, 1], SPEEDS),
+    # k1 below 3 walks LS at trotting speeds (nose-up), a forward-leaning body DS (nose-down): together?
+    "k1_lean": ([f"feedback.k1={k} model.geometry.com_x={c}" for k in (2.5, 2.75) for c in (0.001, 0.002, 0.003)],
+                0.07, [0, 1], SPEEDS),
+    "band": (STRONGER, 0.07, [0, 1, 2, 3], [1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1]),
+    "k2_0": (SETTINGS + ["feedback.k1=2.5", "feedback.k1=3.5"], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]),
+}
+
+
+def one(job: dict) -> dict:
+    setting = [] if job["setting"] == "shipped" else job["setting"].split()
+    row = run_overrides(setting + [f"feedback.k2={job['k2']}", f"speed={job['target']}", f"seed={job['seed']}",
+                                   "duration=20"])
+    row.update(job)
+    return row
+
+
+if __name__ == "__main__":
+    args = study_args(GRIDS)
+    settings, k2, seeds, speeds = GRIDS[args.grid]
+    jobs = [dict(setting=c, k2=k2, target=t, seed=s) for c, t, s in itertools.product(settings, speeds, seeds)]
+    run_study(one, jobs, ["setting", "target"], args.csv)
