@@ -31,6 +31,12 @@ GRIDS = {   # settings, k2, seeds, target speeds
     # k1 below 3 walks LS at trotting speeds (nose-up), a forward-leaning body DS (nose-down): together?
     "k1_lean": ([f"feedback.k1={k} model.geometry.com_x={c}" for k in (2.5, 2.75) for c in (0.001, 0.002, 0.003)],
                 0.07, [0, 1], SPEEDS),
+    # the couplings leave the trot's mean posture alone (studies/mean_tilt.py): much stronger ones
+    "strong": (["cpg.a=-0.7", "cpg.a=-1.0", "cpg.a=-0.7 cpg.b=-1.2", "cpg.a=-1.0 cpg.b=-1.2"], 0.07, [0, 1], SPEEDS),
+    "strong_band": (["cpg.a=-0.6 cpg.b=-1.0", "cpg.a=-0.7 cpg.b=-1.0", "cpg.a=-0.7 cpg.b=-1.2", "cpg.a=-0.8 cpg.b=-1.2"],
+                    0.07, [0, 1, 2, 3], [1.3, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]),
+    "strong_k2_0": (["cpg.a=-0.7", "cpg.a=-1.0", "cpg.a=-0.6 cpg.b=-1.0", "cpg.a=-0.7 cpg.b=-1.0", "cpg.a=-0.7 cpg.b=-1.2",
+                     "cpg.a=-0.8 cpg.b=-1.2", "cpg.a=-1.0 cpg.b=-1.2"], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]),
     "band": (STRONGER, 0.07, [0, 1, 2, 3], [1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1]),
     "k2_0": (SETTINGS + ["feedback.k1=2.5", "feedback.k1=3.5"], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]),
 }
