@@ -43,10 +43,34 @@ def paired(df: pd.DataFrame, k2: float) -> pd.DataFrame:
     return fb[fb.g0.apply(lambda g: g == {"trot"})]
 
 
+def figure(df: pd.DataFrame, k2: float, path: str) -> None:
+    """Each feedback episode's gait against its partner's mean pitch (jittered rows), the window shaded."""
+    from pathlib import Path
+
+    from gaitsim.figures import GAIT_COLOURS, plt, save
+    order = [g for g in ("LS-walk", "trot", "DS-walk", "R-canter", "L-canter", "RT-gallop", "LT-gallop")
+             if g in set(df.gait.astype(str))]
+    fig, ax = plt.subplots(figsize=(6.5, 3.2))
+    ax.axvspan(-0.2, 0.3, color="0.9", label="trot window (-0.2..+0.3 deg)")
+    rng = np.random.default_rng(0)
+    for i, g in enumerate(order):
+        x = df.p0[df.gait.astype(str) == g]
+        ax.scatter(x, i + rng.uniform(-0.2, 0.2, len(x)), s=14, color=GAIT_COLOURS.get(g, "0.5"))
+    ax.set_yticks(range(len(order)), order)
+    ax.set_xlabel("mean pitch of the k2 = 0 trot [deg], positive nose-down")
+    ax.set_title(f"gait with k2 = {k2:g} /N at {TROT_SPEEDS[0]}-{TROT_SPEEDS[1]} m/s target "
+                 f"({len(df)} episodes, {df.setting.nunique()} model variants)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    save(fig, Path(path))
+
+
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("files", nargs="+", metavar="LABEL=FILE[:KEY,...]")
     ap.add_argument("--k2", type=float, default=0.07, help="the feedback gain compared with k2 = 0 (1/N)")
+    ap.add_argument("--figure", help="also draw the table as a figure here (PNG and SVG)")
     args = ap.parse_args()
     df = paired(pd.concat([load(a) for a in args.files], ignore_index=True), args.k2)
     df = df.assign(p0_deg=pd.cut(df.p0, BINS))
@@ -54,3 +78,5 @@ if __name__ == "__main__":
     print(f"{len(df)} episodes with feedback at {TROT_SPEEDS[0]}-{TROT_SPEEDS[1]} m/s target, "
           f"{df.setting.nunique()} settings")
     print(pd.crosstab(df.p0_deg, df.gait.astype(str), margins=True))
+    if args.figure:
+        figure(df, args.k2, args.figure)
