@@ -25,7 +25,7 @@ SPEEDS = [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]
 # the stronger holds that moved the trot's upper edge up (gaits grid), around that edge, and combined
 STRONGER = ["shipped", "cpg.a=-0.4", "cpg.a=-0.5", "cpg.b=-1.0", "cpg.a=-0.4 cpg.b=-0.9", "cpg.a=-0.5 cpg.b=-1.0",
             "cpg.ta=0.8"]
-GRIDS = {   # settings, k2, seeds, target speeds
+GRIDS = {   # settings, k2 (one or a list), seeds, target speeds
     "gaits": (SETTINGS, 0.07, [0, 1], SPEEDS),
     "k1": (["feedback.k1=2.5", "feedback.k1=3.5"], 0.07, [0, 1], SPEEDS),
     # k1 below 3 walks LS at trotting speeds (nose-up), a forward-leaning body DS (nose-down): together?
@@ -37,6 +37,9 @@ GRIDS = {   # settings, k2, seeds, target speeds
                     0.07, [0, 1, 2, 3], [1.3, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]),
     "strong_k2_0": (["cpg.a=-0.7", "cpg.a=-1.0", "cpg.a=-0.6 cpg.b=-1.0", "cpg.a=-0.7 cpg.b=-1.0", "cpg.a=-0.7 cpg.b=-1.2",
                      "cpg.a=-0.8 cpg.b=-1.2", "cpg.a=-1.0 cpg.b=-1.2"], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]),
+    # a stronger hold with a stronger feedback (the recovered k2 is 0.08), on the shipped speed path
+    "strong_k2": (["cpg.a=-0.7 cpg.b=-1.0"], [0.08, 0.09, 0.10], [0, 1],
+                  [0.23, 0.35, 0.74, 1.08, 1.3, 1.48, 1.6, 1.7, 1.85, 2.0, 2.26, 2.4, 2.55, 2.7]),
     "band": (STRONGER, 0.07, [0, 1, 2, 3], [1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1]),
     "k2_0": (SETTINGS + ["feedback.k1=2.5", "feedback.k1=3.5"], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]),
 }
@@ -52,6 +55,7 @@ def one(job: dict) -> dict:
 
 if __name__ == "__main__":
     args = study_args(GRIDS)
-    settings, k2, seeds, speeds = GRIDS[args.grid]
-    jobs = [dict(setting=c, k2=k2, target=t, seed=s) for c, t, s in itertools.product(settings, speeds, seeds)]
-    run_study(one, jobs, ["setting", "target"], args.csv)
+    settings, k2s, seeds, speeds = GRIDS[args.grid]
+    k2s = k2s if isinstance(k2s, list) else [k2s]
+    jobs = [dict(setting=c, k2=k, target=t, seed=s) for c, k, t, s in itertools.product(settings, k2s, speeds, seeds)]
+    run_study(one, jobs, ["setting", "k2", "target"], args.csv)
