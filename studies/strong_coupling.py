@@ -36,7 +36,7 @@ GRIDS = {   # (top s, swing, stance) paths, k2, seeds, target speeds
 }
 
 
-# the canters at 1.78 m/s of (1.15-1.0, 0.117, shipped) scuff a hind foot mid-swing (a 10 ms contact
+# the canters at 1.78 m/s of (1.15-1.0, 0.117, shipped) scuff a hind foot early in its swing (a 10 ms contact
 # 90 ms before its touchdown): a swing leg shortened from the 1.85 m/s point instead (1.85, 2.26, 2.7 m/s)
 SWING3 = {"0.117": (0.117, 0.117, 0.117), "0.110": (0.110, 0.110, 0.110), "0.110-0.100": (0.110, 0.106, 0.100)}
 GRIDS["swing"] = ([(p, w, "shipped") for p in ["1.3-1.15", "1.15-1.0"] for w in SWING3], 0.07, [0, 1, 2, 3],
