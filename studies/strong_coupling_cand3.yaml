@@ -1,8 +1,9 @@
-# A candidate, not the shipped model: stronger CPG couplings (a = -0.7, b = -1.0 instead of the recovered
-# -0.3, -0.8), the swing leg shortened to 0.110 m from the 1.85 m/s point, s 1.3 / 1.15 at the two top
-# points, and every speed point relabelled with the speed it gives at k2 = 0 (seeds 0-5); the main job's
-# grid moved with the canters (docs/reproduction.md, section 6, gap 2).
-#   gaitsim sweep studies/strong_coupling_paper.yaml   -> results/strong_coupling_paper/ (about 3 min on 2 cores)
+# A candidate, not the shipped model (cand3 of docs/reproduction.md, section 6, gap 2, relabelled):
+# stronger CPG couplings (a = -0.7, b = -1.0 instead of the recovered -0.3, -0.8); at the top of the
+# speed path a longer swing leg (0.120 m from the 1.85 m/s point), s 1.0 and stance legs 1750 / 3000
+# N/m at the two top points; every speed point relabelled with the speed it gives at k2 = 0 (seeds
+# 0-5), and the main job's grid moved with the canters.
+#   gaitsim sweep studies/strong_coupling_cand3.yaml --out results/cand3_relabelled   (about 3 min on 2 cores)
 base: ../configs/model.yaml
 cpg:
   a: -0.7
@@ -13,18 +14,18 @@ speed_map:
   - {speed: 0.73, stance_hip_target: -0.60, stance_hip_kp: 7.5,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
   - {speed: 1.07, stance_hip_target: -0.75, stance_hip_kp: 9.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
   - {speed: 1.47, stance_hip_target: -0.90, stance_hip_kp: 11.0, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 1.83, stance_hip_target: -1.00, stance_hip_kp: 13.0, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.110}
-  - {speed: 2.28, stance_hip_target: -1.05, stance_hip_kp: 15.0, s: 1.3, stance_length_kp: 2000, swing_length_target: 0.110}
-  - {speed: 2.74, stance_hip_target: -1.10, stance_hip_kp: 17.0, s: 1.15, stance_length_kp: 2500, swing_length_target: 0.110}
+  - {speed: 1.85, stance_hip_target: -1.00, stance_hip_kp: 13.0, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.120}
+  - {speed: 2.23, stance_hip_target: -1.05, stance_hip_kp: 15.0, s: 1.0,  stance_length_kp: 1750, swing_length_target: 0.120}
+  - {speed: 2.85, stance_hip_target: -1.10, stance_hip_kp: 17.0, s: 1.0,  stance_length_kp: 3000, swing_length_target: 0.120}
 report: paper
 duration: 20
 analysis:
   warmup: 5
 sweep:
-  # constant speeds: the speed_map's calibration points plus 1.2, 1.6, 1.7, 2.1 and 2.4 m/s (the
-  # canters of this candidate live at 1.6-1.9 m/s), both models, six initial CPG states
+  # constant speeds: the speed_map's calibration points plus 1.2, 1.7, 2.0 and 2.5 m/s (the canters
+  # of this candidate live near 1.8 m/s), both models, six initial CPG states
   - grid:
-      speed: [0.24, 0.45, 0.73, 1.07, 1.2, 1.47, 1.6, 1.7, 1.83, 2.1, 2.4, 2.74]
+      speed: [0.24, 0.45, 0.73, 1.07, 1.2, 1.47, 1.7, 1.85, 2.0, 2.23, 2.5, 2.85]
       feedback.k2: [0.0, 0.07]
       seed: [0, 1, 2, 3, 4, 5]
   # the initial posture instead of the seed: nose up / nose down at the start, slow speeds
@@ -34,7 +35,7 @@ sweep:
       initial.pitch: [-0.08, 0.08]
   # more initial CPG states where left/right leads are chosen (canters, gallops)
   - grid:
-      speed: [1.7, 1.83, 2.1, 2.4, 2.74]
+      speed: [1.7, 1.85, 2.0, 2.5, 2.85]
       feedback.k2: [0.0, 0.07]
       seed: [6, 7, 8, 9, 10, 11]
   # the paper's ramps at +-0.14 m/s^2 (10 s held at the start speed, ~10 s at the end)
@@ -42,20 +43,20 @@ sweep:
     grid:
       feedback.k2: [0.0, 0.07]
       speed:
-        - {start: 0.24, end: 2.74, accel: 0.14, hold: 10}
-        - {start: 2.74, end: 0.24, accel: 0.14, hold: 10}
+        - {start: 0.24, end: 2.85, accel: 0.14, hold: 10}
+        - {start: 2.85, end: 0.24, accel: 0.14, hold: 10}
   # a second initial state, and slower ramps (0.05 m/s^2: the paper saw canters longer when slower)
   - set: {duration: 39}
     grid:
       feedback.k2: [0.07]
       seed: [1]
       speed:
-        - {start: 0.24, end: 2.74, accel: 0.14, hold: 10}
-        - {start: 2.74, end: 0.24, accel: 0.14, hold: 10}
+        - {start: 0.24, end: 2.85, accel: 0.14, hold: 10}
+        - {start: 2.85, end: 0.24, accel: 0.14, hold: 10}
   - set: {duration: 73}
     grid:
       feedback.k2: [0.07]
       seed: [0, 1]
       speed:
-        - {start: 0.24, end: 2.74, accel: 0.05, hold: 10}
-        - {start: 2.74, end: 0.24, accel: 0.05, hold: 10}
+        - {start: 0.24, end: 2.85, accel: 0.05, hold: 10}
+        - {start: 2.85, end: 0.24, accel: 0.05, hold: 10}
