@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import itertools
 
-from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 GRIDS = {   # (hip_x, torso_length) m, target speeds, seeds
     "coarse": (list(itertools.product([0.12, 0.15, 0.18], [0.36, 0.50, 0.64])),
@@ -33,11 +33,8 @@ GRIDS = {   # (hip_x, torso_length) m, target speeds, seeds
 
 
 def one(job: dict) -> dict:
-    row = run_overrides([f"model.geometry.hip_x={job['hip_x']}", f"model.geometry.torso_length={job['torso_length']}",
-                         "feedback.k2=0.07", f"speed={job['target']}",
-                         f"seed={job['seed']}", "duration=20"])
-    row.update(job)
-    return row
+    return job_row(job, [f"model.geometry.hip_x={job['hip_x']}", f"model.geometry.torso_length={job['torso_length']}",
+                         "feedback.k2=0.07"])
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import itertools
 
-from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 SPEEDS = [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]
 GAIT_SPEEDS = [0.23, 0.35, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]
@@ -27,10 +27,7 @@ GRIDS = {   # bodies, k2, seeds, target speeds
 
 
 def one(job: dict) -> dict:
-    row = run_overrides([f"model.geometry.hip_z={job['hip_z']}", f"model.geometry.foot_radius={job['foot_radius']}",
-                         f"feedback.k2={job['k2']}", f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
-    row.update(job)
-    return row
+    return job_row(job, [f"model.geometry.hip_z={job['hip_z']}", f"model.geometry.foot_radius={job['foot_radius']}"])
 
 
 if __name__ == "__main__":

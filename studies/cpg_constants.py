@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import itertools
 
-from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 SETTINGS = ["shipped", "feedback.k1=2", "feedback.k1=4", "feedback.k1=5",
             "cpg.a=-0.2", "cpg.a=-0.5", "cpg.b=-0.6", "cpg.b=-1.0",
@@ -46,11 +46,7 @@ GRIDS = {   # settings, k2 (one or a list), seeds, target speeds
 
 
 def one(job: dict) -> dict:
-    setting = [] if job["setting"] == "shipped" else job["setting"].split()
-    row = run_overrides(setting + [f"feedback.k2={job['k2']}", f"speed={job['target']}", f"seed={job['seed']}",
-                                   "duration=20"])
-    row.update(job)
-    return row
+    return job_row(job, [] if job["setting"] == "shipped" else job["setting"].split())
 
 
 if __name__ == "__main__":

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import itertools
 
-from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 SWING = [0.117, 0.117, 0.117, 0.117, 0.117, 0.117, 0.106, 0.095]   # shipped speed_map swing_length_target, m
 EXTRA = [0.0, 0.03, 0.06, 0.10]                                     # m added to the leg's fixed part
@@ -41,10 +41,7 @@ def leg_overrides(extra: float) -> list[str]:
 
 
 def one(job: dict) -> dict:
-    row = run_overrides(leg_overrides(job["extra"]) + [f"feedback.k1={job['k1']}", f"feedback.k2={job['k2']}",
-                                                       f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
-    row.update(job)
-    return row
+    return job_row(job, leg_overrides(job["extra"]) + [f"feedback.k1={job['k1']}"])
 
 
 if __name__ == "__main__":

@@ -34,6 +34,15 @@ def run_overrides(overrides: list[str], config=MODEL) -> dict:
     return summarize(r.traces, r.attrs())
 
 
+def job_row(job: dict, overrides: list[str]) -> dict:
+    """One 20 s episode of a grid study's ``job`` (its k2 if it has one, target speed, seed) after
+    ``overrides``; the summary row with the job's fields added."""
+    k2 = [f"feedback.k2={job['k2']}"] if "k2" in job else []
+    row = run_overrides(overrides + k2 + [f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
+    row.update(job)
+    return row
+
+
 def one(ov: str) -> dict:
     # "@hip-only-map" stands for HIP_ONLY_MAP (it has spaces, so it cannot be typed in one word)
     parts = [HIP_ONLY_MAP if p == "@hip-only-map" else p for p in ov.split()]

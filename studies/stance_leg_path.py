@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import itertools
 
-from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 KP, SWING = "stance_length_kp", "swing_length_target"
 S = 0.117   # m, the shipped swing leg up to 1.85 m/s
@@ -45,9 +45,7 @@ GRIDS = {
 def one(job: dict) -> dict:
     key, values = PATHS[job["path"]]
     kps = [f"speed_map.{i}.{key}={v}" for i, v in enumerate(values)]
-    row = run_overrides(kps + [f"feedback.k2={job['k2']}", f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
-    row.update(job)
-    return row
+    return job_row(job, kps)
 
 
 if __name__ == "__main__":

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import itertools
 
-from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 COUPLING = ["cpg.a=-0.7", "cpg.b=-1.0"]
 TOP_S = {"shipped": (1.45, 1.45), "1.3": (1.3, 1.3), "1.3-1.15": (1.3, 1.15), "1.15-1.0": (1.15, 1.0)}
@@ -101,10 +101,7 @@ GRIDS["k2_0"] = ([(t, "a-0.7b-1.0") for t in BEST], 0.0, [0], [0.23, 0.74, 1.08,
 
 def one_top(job: dict) -> dict:
     ov = [f"speed_map.{i}.{k}={v}" for i, p in TOPS[job["top"]].items() for k, v in p.items()]
-    row = run_overrides(COUPLINGS[job["coupling"]] + ov + [f"feedback.k2={job['k2']}", f"speed={job['target']}",
-                                                           f"seed={job['seed']}", "duration=20"])
-    row.update(job)
-    return row
+    return job_row(job, COUPLINGS[job["coupling"]] + ov)
 
 
 def one(job: dict) -> dict:
@@ -114,12 +111,8 @@ def one(job: dict) -> dict:
     swing = ([f"speed_map.{i}.swing_length_target={w}" for i, w in zip((5, 6, 7), SWING3[job["swing"]])]
              if job["swing"] in SWING3 else
              [f"speed_map.{i}.swing_length_target={w}" for i, w in zip((6, 7), SWING[job["swing"]])])
-    row = run_overrides(COUPLING + swing + [f"speed_map.6.s={s6}", f"speed_map.7.s={s7}",
-                                            f"speed_map.6.stance_length_kp={k6}", f"speed_map.7.stance_length_kp={k7}",
-                                            f"feedback.k2={job['k2']}", f"speed={job['target']}", f"seed={job['seed']}",
-                                            "duration=20"])
-    row.update(job)
-    return row
+    return job_row(job, COUPLING + swing + [f"speed_map.6.s={s6}", f"speed_map.7.s={s7}",
+                                            f"speed_map.6.stance_length_kp={k6}", f"speed_map.7.stance_length_kp={k7}"])
 
 
 if __name__ == "__main__":

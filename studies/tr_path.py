@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import itertools
 
-from quick import run_overrides, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 TR = 0.0473   # s, the recovered value, kept up to 1.08 m/s by every path
 PATHS = {     # Tr at the eight speed_map points (0.23, 0.46, 0.74, 1.08, 1.48, 1.85, 2.26, 2.70 m/s)
@@ -52,9 +52,7 @@ def one(job: dict) -> dict:
     tr, kp = COMBINED[job["path"]] if job["path"] in COMBINED else (PATHS[job["path"]], [])
     trs = [f"speed_map.{i}.tr={v}" for i, v in enumerate(tr)] + \
         [f"speed_map.{i}.stance_length_kp={v}" for i, v in enumerate(kp)]
-    row = run_overrides(trs + ["feedback.k2=0.07", f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
-    row.update(job)
-    return row
+    return job_row(job, trs + ["feedback.k2=0.07"])
 
 
 if __name__ == "__main__":
