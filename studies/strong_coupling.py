@@ -8,6 +8,7 @@
     python studies/strong_coupling.py clean3 [--csv F] # ... point 7 of the best of `clean2`
     python studies/strong_coupling.py best [--csv F]   # the best two, 1.48-2.7 m/s
     python studies/strong_coupling.py k2_0 [--csv F]   # the best paths with k2 = 0 (seed 0): trot everywhere?
+    python studies/strong_coupling.py hips [--csv F]   # cand3 on hips +-0.11 / 0.115 m
 
 `studies/cpg_constants.py strong_band` found that a stronger contralateral and ipsilateral inhibition
 (a = -0.7, b = -1.0 instead of the recovered -0.3, -0.8) holds the trot to 1.55 m/s and puts steady L-
@@ -97,6 +98,11 @@ GRIDS["clean3"] = ([(f"w120-s1.0-k1750-p7:{n}", "a-0.7b-1.0") for n in P7], 0.07
 BEST = ["w120-s1.0-k1750-p7:s1.0-k2250", "w120-s1.0-k1750-p7:s1.0-k3000"]
 GRIDS["best"] = ([(t, "a-0.7b-1.0") for t in BEST], 0.07, [0, 1, 2, 3], ALL_SPEEDS)   # the whole band at once
 GRIDS["k2_0"] = ([(t, "a-0.7b-1.0") for t in BEST], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7])
+
+# cand3 (BEST[1]) has few unusual canters; narrower hips moved them down on the shipped model (gap 3)
+COUPLINGS.update({f"a-0.7b-1.0-hips{h}": COUPLING + [f"model.geometry.hip_x={h}"] for h in (0.11, 0.115)})
+GRIDS["hips"] = ([(BEST[1], f"a-0.7b-1.0-hips{h}") for h in (0.11, 0.115)], 0.07, [0, 1, 2, 3],
+                 [0.23, 1.08, 1.6, 1.85, 2.1, 2.4, 2.7])
 
 
 def one_top(job: dict) -> dict:
