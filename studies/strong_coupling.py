@@ -9,6 +9,7 @@
     python studies/strong_coupling.py best [--csv F]   # the best two, 1.48-2.7 m/s
     python studies/strong_coupling.py k2_0 [--csv F]   # the best paths with k2 = 0 (seed 0): trot everywhere?
     python studies/strong_coupling.py hips [--csv F]   # cand3 on hips +-0.11 / 0.115 m
+    python studies/strong_coupling.py top_u [--csv F]  # cand3 with a weaker top point (unusual canters?)
 
 `studies/cpg_constants.py strong_band` found that a stronger contralateral and ipsilateral inhibition
 (a = -0.7, b = -1.0 instead of the recovered -0.3, -0.8) holds the trot to 1.55 m/s and puts steady L-
@@ -98,6 +99,12 @@ GRIDS["clean3"] = ([(f"w120-s1.0-k1750-p7:{n}", "a-0.7b-1.0") for n in P7], 0.07
 BEST = ["w120-s1.0-k1750-p7:s1.0-k2250", "w120-s1.0-k1750-p7:s1.0-k3000"]
 GRIDS["best"] = ([(t, "a-0.7b-1.0") for t in BEST], 0.07, [0, 1, 2, 3], ALL_SPEEDS)   # the whole band at once
 GRIDS["k2_0"] = ([(t, "a-0.7b-1.0") for t in BEST], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7])
+
+# cand3 (BEST[1]) gallops to the top: a weaker top point (a higher s, as on the shipped path, where the
+# unusual canters sit where the gallop closes back towards a trot) for unusual canters there
+P7U = {f"s{s7}-k{k7}": (s7, k7) for s7 in (1.05, 1.1, 1.15, 1.2) for k7 in (2500, 3000)}
+TOPS.update({f"w120-s1.0-k1750-p7:{n}": _top(W120, (1.71, 1.0, s7), (1500, 1750, k7)) for n, (s7, k7) in P7U.items()})
+GRIDS["top_u"] = ([(f"w120-s1.0-k1750-p7:{n}", "a-0.7b-1.0") for n in P7U], 0.07, [0, 1, 2, 3], [2.26, 2.4, 2.55, 2.7])
 
 # cand3 (BEST[1]) has few unusual canters; narrower hips moved them down on the shipped model (gap 3)
 COUPLINGS.update({f"a-0.7b-1.0-hips{h}": COUPLING + [f"model.geometry.hip_x={h}"] for h in (0.11, 0.115)})
