@@ -25,46 +25,54 @@ import itertools
 from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
 
 COUPLING = ["cpg.a=-0.7", "cpg.b=-1.0"]
-TOP_S = {"shipped": (1.45, 1.45), "1.3": (1.3, 1.3), "1.3-1.15": (1.3, 1.15), "1.15-1.0": (1.15, 1.0)}
-# the shortened swing leg weakened the top gallop's splits into unusual canters before (gap 3): keep it
-# at 0.117 m, and/or the stance leg at 1500 N/m, at the top points
-SWING = {"shipped": (0.106, 0.095), "0.117": (0.117, 0.117)}
-STANCE = {"shipped": (2000, 2500), "1500": (1500, 1500)}
-TOP_SPEEDS = [1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]
-GRIDS = {   # (top s, swing, stance) paths, k2, seeds, target speeds
-    "top": ([(p, "shipped", "shipped") for p in TOP_S], 0.07, [0, 1, 2, 3], TOP_SPEEDS),
-    "legs": ([(p, w, k) for p in ["1.3-1.15", "1.15-1.0"] for w in SWING for k in STANCE if (w, k) != ("shipped", "shipped")],
-             0.07, [0, 1, 2, 3], TOP_SPEEDS),
-}
 
 
-# the canters at 1.78 m/s of (1.15-1.0, 0.117, shipped) scuff a hind foot early in its swing (a 10 ms contact
-# 90 ms before its touchdown): a swing leg shortened from the 1.85 m/s point instead (1.85, 2.26, 2.7 m/s)
-SWING3 = {"0.117": (0.117, 0.117, 0.117), "0.110": (0.110, 0.110, 0.110), "0.110-0.100": (0.110, 0.106, 0.100)}
-GRIDS["swing"] = ([(p, w, "shipped") for p in ["1.3-1.15", "1.15-1.0"] for w in SWING3], 0.07, [0, 1, 2, 3],
-                  [1.6, 1.7, 1.85, 2.0, 2.26, 2.55, 2.7])
-
-
-# Whole top paths (points 5, 6, 7; the points below stay as shipped). A swing leg 0.117 m at point 5
-# scuffs the 1.78 m/s canters; 0.113-0.115 m trot there, 0.110 / 0.108 m canter cleanly but the top then
-# trots or splits into unusual canters; a LONGER swing leg (0.120 m, monotonic upwards from 0.117) also
-# canters cleanly at 1.78 m/s (trots at 1.64), and with s 1.0 at points 6-7 gallops at 1.95-2.7 m/s.
 def _top(w, s, k, hip=None):
-    """Points 5-7: swing lengths w, tonic inputs s, stance leg stiffnesses k; hip: {point: (target, kp)}."""
+    """Points 5-7 (1.85, 2.26, 2.7 m/s; the points below stay as shipped): swing lengths w, tonic inputs s,
+    stance leg stiffnesses k; hip: {point: (target, kp)}."""
     pts = {i: dict(swing_length_target=w[n], s=s[n], stance_length_kp=k[n]) for n, i in enumerate((5, 6, 7))}
     for i, (t, kp) in (hip or {}).items():
         pts[i].update(stance_hip_target=t, stance_hip_kp=kp)
     return pts
 
 
-TOPS = {
+SHIPPED_SWING, SHIPPED_STANCE = (0.117, 0.106, 0.095), (1500, 2000, 2500)   # points 5-7 as shipped
+TOP_S = {"shipped": (1.45, 1.45), "1.3": (1.3, 1.3), "1.3-1.15": (1.3, 1.15), "1.15-1.0": (1.15, 1.0)}
+TOPS = {f"s{n}": _top(SHIPPED_SWING, (1.71, *s67), SHIPPED_STANCE) for n, s67 in TOP_S.items()}
+TOP_SPEEDS = [1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]
+COUPLINGS = {"a-0.7b-1.0": COUPLING, "a-0.6b-1.0": ["cpg.a=-0.6", "cpg.b=-1.0"], "a-0.6b-0.9": ["cpg.a=-0.6", "cpg.b=-0.9"]}
+GRIDS = {   # (top path, coupling) pairs, k2, seeds, target speeds
+    "top": ([(f"s{n}", "a-0.7b-1.0") for n in TOP_S], 0.07, [0, 1, 2, 3], TOP_SPEEDS),
+}
+
+# the shortened swing leg weakened the top gallop's splits into unusual canters before (gap 3): keep it
+# at 0.117 m, and/or the stance leg at 1500 N/m, at the two top points
+SWING = {"shipped": SHIPPED_SWING, "0.117": (0.117, 0.117, 0.117)}
+STANCE = {"shipped": SHIPPED_STANCE, "1500": (1500, 1500, 1500)}
+LEGS = [(n, w, k) for n in ["1.3-1.15", "1.15-1.0"] for w in SWING for k in STANCE if (w, k) != ("shipped", "shipped")]
+TOPS.update({f"s{n}-swing{w}-stance{k}": _top(SWING[w], (1.71, *TOP_S[n]), STANCE[k]) for n, w, k in LEGS})
+GRIDS["legs"] = ([(f"s{n}-swing{w}-stance{k}", "a-0.7b-1.0") for n, w, k in LEGS], 0.07, [0, 1, 2, 3], TOP_SPEEDS)
+
+# the canters at 1.78 m/s of (1.15-1.0, 0.117, shipped) scuff a hind foot early in its swing (a 10 ms contact
+# 90 ms before its touchdown): a swing leg shortened from the 1.85 m/s point instead
+SWING3 = {"0.117": (0.117, 0.117, 0.117), "0.110": (0.110, 0.110, 0.110), "0.110-0.100": (0.110, 0.106, 0.100)}
+TOPS.update({f"s{n}-swing5-7:{w}": _top(SWING3[w], (1.71, *TOP_S[n]), SHIPPED_STANCE)
+             for n in ["1.3-1.15", "1.15-1.0"] for w in SWING3})
+GRIDS["swing"] = ([(f"s{n}-swing5-7:{w}", "a-0.7b-1.0") for n in ["1.3-1.15", "1.15-1.0"] for w in SWING3], 0.07,
+                  [0, 1, 2, 3], [1.6, 1.7, 1.85, 2.0, 2.26, 2.55, 2.7])
+
+
+# Whole top paths. A swing leg 0.117 m at point 5
+# scuffs the 1.78 m/s canters; 0.113-0.115 m trot there, 0.110 / 0.108 m canter cleanly but the top then
+# trots or splits into unusual canters; a LONGER swing leg (0.120 m, monotonic upwards from 0.117) also
+# canters cleanly at 1.78 m/s (trots at 1.64), and with s 1.0 at points 6-7 gallops at 1.95-2.7 m/s.
+TOPS.update({
     "w120-s1.0": _top((0.120, 0.120, 0.120), (1.71, 1.0, 1.0), (1500, 2000, 2500)),
     "w120-s1.0-k3000": _top((0.120, 0.120, 0.120), (1.71, 1.0, 1.0), (1500, 2000, 3000)),
     "w120-s1.0-0.9": _top((0.120, 0.120, 0.120), (1.71, 1.0, 0.9), (1500, 2000, 2500)),
     "w120-s1.15-1.0": _top((0.120, 0.120, 0.120), (1.71, 1.15, 1.0), (1500, 2000, 2500)),
     "w110-s1.0": _top((0.110, 0.110, 0.110), (1.71, 1.0, 1.0), (1500, 2000, 2500)),
-}
-COUPLINGS = {"a-0.7b-1.0": COUPLING, "a-0.6b-1.0": ["cpg.a=-0.6", "cpg.b=-1.0"], "a-0.6b-0.9": ["cpg.a=-0.6", "cpg.b=-0.9"]}
+})
 ALL_SPEEDS = [1.48, 1.6, 1.7, 1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]
 # (top path, coupling) pairs
 GRIDS["clean"] = ([(t, "a-0.7b-1.0") for t in ["w120-s1.0", "w120-s1.0-k3000", "w110-s1.0"]]
@@ -112,30 +120,13 @@ GRIDS["hips"] = ([(BEST[1], f"a-0.7b-1.0-hips{h}") for h in (0.11, 0.115)], 0.07
                  [0.23, 1.08, 1.6, 1.85, 2.1, 2.4, 2.7])
 
 
-def one_top(job: dict) -> dict:
+def one(job: dict) -> dict:
     ov = [f"speed_map.{i}.{k}={v}" for i, p in TOPS[job["top"]].items() for k, v in p.items()]
     return job_row(job, COUPLINGS[job["coupling"]] + ov)
-
-
-def one(job: dict) -> dict:
-    if "top" in job:
-        return one_top(job)
-    (s6, s7), (k6, k7) = TOP_S[job["top_s"]], STANCE[job["stance"]]
-    swing = ([f"speed_map.{i}.swing_length_target={w}" for i, w in zip((5, 6, 7), SWING3[job["swing"]])]
-             if job["swing"] in SWING3 else
-             [f"speed_map.{i}.swing_length_target={w}" for i, w in zip((6, 7), SWING[job["swing"]])])
-    return job_row(job, COUPLING + swing + [f"speed_map.6.s={s6}", f"speed_map.7.s={s7}",
-                                            f"speed_map.6.stance_length_kp={k6}", f"speed_map.7.stance_length_kp={k7}"])
 
 
 if __name__ == "__main__":
     args = study_args(GRIDS)
     paths, k2, seeds, speeds = GRIDS[args.grid]
-    if len(paths[0]) == 2:   # (top path, coupling)
-        jobs = [dict(top=p, coupling=c, k2=k2, target=t, seed=s)
-                for (p, c), t, s in itertools.product(paths, speeds, seeds)]
-        run_study(one, jobs, ["top", "coupling", "target"], args.csv)
-    else:
-        jobs = [dict(top_s=p, swing=w, stance=k, k2=k2, target=t, seed=s)
-                for (p, w, k), t, s in itertools.product(paths, speeds, seeds)]
-        run_study(one, jobs, ["top_s", "swing", "stance", "target"], args.csv)
+    jobs = [dict(top=p, coupling=c, k2=k2, target=t, seed=s) for (p, c), t, s in itertools.product(paths, speeds, seeds)]
+    run_study(one, jobs, ["top", "coupling", "target"], args.csv)
