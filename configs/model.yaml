@@ -15,7 +15,8 @@ cpg:                       # Matsuoka half-centres [supp?]
   ta: 0.6
   s: 1.71
   beta: 3.0
-  a: -0.3
+  a: -0.4                  # recovered -0.3 [supp?]; -0.4 holds the canters and unusual canters
+                           # (docs/modelling-choices.md, CPG; docs/reproduction.md, section 6)
   b: -0.8
   c: -2.0
   init_noise: 0.5

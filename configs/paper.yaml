@@ -7,10 +7,10 @@ duration: 20
 analysis:
   warmup: 5
 sweep:
-  # constant speeds: the speed_map's calibration points plus 1.2-1.4 m/s, where the canters live
-  # ("the canters only emerged over a small range of speeds"), both models, six initial CPG states
+  # constant speeds: the speed_map's calibration points plus 1.3 and 1.55-1.65 m/s, where the canters
+  # live ("the canters only emerged over a small range of speeds"), both models, six initial CPG states
   - grid:
-      speed: [0.23, 0.46, 0.74, 1.08, 1.2, 1.3, 1.4, 1.48, 1.85, 2.1, 2.4, 2.7]
+      speed: [0.23, 0.46, 0.74, 1.08, 1.3, 1.48, 1.55, 1.6, 1.65, 1.85, 2.4, 2.7]
       feedback.k2: [0.0, 0.07]
       seed: [0, 1, 2, 3, 4, 5]
   # the initial posture instead of the seed: nose up / nose down at the start, slow speeds
@@ -20,7 +20,7 @@ sweep:
       initial.pitch: [-0.08, 0.08]
   # more initial CPG states where left/right leads are chosen (canters, gallops)
   - grid:
-      speed: [1.3, 1.4, 2.1, 2.4, 2.7]
+      speed: [1.55, 1.6, 1.65, 2.4, 2.7]
       feedback.k2: [0.0, 0.07]
       seed: [6, 7, 8, 9, 10, 11]
   # the paper's ramps at +-0.14 m/s^2 (10 s held at the start speed, ~10 s at the end)

@@ -62,7 +62,7 @@ class CPGConfig(_Strict):
     ta: float = Field(0.6, gt=0, description="adaptation time constant of v, s")
     s: float = Field(1.71, description="tonic input")
     beta: float = Field(3.0, ge=0, description="self-inhibition (adaptation) gain")
-    a: float = Field(-0.3, le=0, description="contralateral weight (LF-RF, LH-RH)")
+    a: float = Field(-0.3, le=0, description="contralateral weight (LF-RF, LH-RH); the recovered value, configs/model.yaml ships -0.4")
     b: float = Field(-0.8, le=0, description="ipsilateral weight (LF-LH, RF-RH)")
     c: float = Field(-2.0, le=0, description="extensor-flexor mutual inhibition weight")
     init_noise: float = Field(0.5, ge=0, description="amplitude of the seeded random initial state")

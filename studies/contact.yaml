@@ -10,12 +10,12 @@ analysis:
   warmup: 5
 sweep:
   - grid:
-      speed: [0.23, 1.08, 1.4, 1.85, 2.4, 2.7]
+      speed: [0.23, 1.08, 1.6, 1.85, 2.4, 2.7]
       feedback.k2: [0.07]
       seed: [0, 1, 2, 3]
       physics.ground_friction: [0.7]
   - set: {physics.contact_stiffness: 100000.0, physics.contact_damping: 300.0}
     grid:
-      speed: [0.23, 1.08, 1.4, 1.85, 2.4, 2.7]
+      speed: [0.23, 1.08, 1.6, 1.85, 2.4, 2.7]
       feedback.k2: [0.07]
       seed: [0, 1, 2, 3]

@@ -43,7 +43,7 @@ GRIDS = {   # settings, k2 (one or a list), seeds, target speeds
     # a = -0.5 makes canters common but its gallops land as canters: a weaker ipsilateral hold with it
     "a05_b": (["cpg.a=-0.5 cpg.b=-0.6", "cpg.a=-0.5 cpg.b=-0.7"], 0.07, [0, 1, 2, 3], [1.55, 1.65, 1.85, 2.1, 2.4, 2.7]),
     # a = -0.4 (cand5 of docs/reproduction.md) against the shipped -0.3 on held-out initial states
-    "a04_held_out": (["shipped", "cpg.a=-0.4"], 0.07, list(range(12, 30)), [1.4, 1.55, 1.6, 1.65, 2.7]),
+    "a04_held_out": (["cpg.a=-0.3", "cpg.a=-0.4"], 0.07, list(range(12, 30)), [1.4, 1.55, 1.6, 1.65, 2.7]),
     "band": (STRONGER, 0.07, [0, 1, 2, 3], [1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1]),
     "k2_0": (SETTINGS + ["feedback.k1=2.5", "feedback.k1=3.5"], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]),
 }

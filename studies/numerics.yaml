@@ -9,7 +9,7 @@ analysis:
   warmup: 5
 sweep:
   grid:
-    speed: [0.23, 1.08, 1.4, 1.85, 2.4, 2.7]
+    speed: [0.23, 1.08, 1.6, 1.85, 2.4, 2.7]
     feedback.k2: [0.07]
     seed: [0, 1, 2, 3]
     physics.timestep: [0.001, 0.0005]
