@@ -144,3 +144,13 @@ def test_slow_ramps_go_through_the_paper_sequence():
     assert _in_order(up, ["walk", "trot", "canter", "gallop"]), up
     assert _in_order(down, ["gallop", "canter", "trot", "walk"]), down
     assert up[0] == "walk" and down[-1] == "walk"
+
+
+@pytest.mark.slow
+def test_paper_rate_ramps_go_through_the_paper_sequence():
+    """0.14 m/s^2, the paper's rate (seed 0): the canter appears between trot and gallop both ways."""
+    up = _families(["speed={start: 0.23, end: 2.7, accel: 0.14, hold: 10}", "duration=39", "seed=0"])
+    down = _families(["speed={start: 2.7, end: 0.23, accel: 0.14, hold: 10}", "duration=39", "seed=0"])
+    assert _in_order(up, ["walk", "trot", "canter", "gallop"]), up
+    assert _in_order(down, ["gallop", "canter", "trot", "walk"]), down
+    assert down[-1] == "walk"
