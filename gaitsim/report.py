@@ -46,6 +46,8 @@ def _params(attrs: dict) -> dict:
     return {"k2": float(cfg["feedback"]["k2"]), "ramp": ramp,
             "ramp_kind": ("accel" if speed["end"] > speed["start"] else "decel") if ramp else "",
             "ramp_accel": float(speed["accel"]) if ramp else float("nan"),
+            "ramp_start": float(speed["start"]) if ramp else float("nan"),
+            "ramp_end": float(speed["end"]) if ramp else float("nan"),
             "speed_param": float("nan") if ramp else float(speed),
             "seed": int(cfg["seed"]), "initial_pitch": float(cfg["initial"]["pitch"])}
 
@@ -263,10 +265,15 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
 
 
 def ramp_figure_name(r: dict) -> str:
-    """fig_ramp_k2-0p07_accel (paper's 0.14 m/s^2, seed 0), else with _a<accel>_s<seed> appended."""
+    """fig_ramp_k2-0p07_accel (paper's 0.14 m/s^2, seed 0), else with _a<accel>_s<seed> appended,
+    and _<start>-<end> too for a ramp other than the main job's 0.23 <-> 2.7 m/s (so that ramps of
+    one seed and rate from different speeds do not share a figure)."""
     name = f"fig_ramp_k2-{r['k2']:g}_{r['ramp_kind']}"
     if not (abs(r["ramp_accel"] - 0.14) < 1e-9 and r["seed"] == 0):
         name += f"_a{r['ramp_accel']:g}_s{r['seed']}"
+    ends = sorted((r.get("ramp_start", 0.23), r.get("ramp_end", 2.7)))
+    if not (abs(ends[0] - 0.23) < 1e-9 and abs(ends[1] - 2.7) < 1e-9):
+        name += f"_{r['ramp_start']:g}-{r['ramp_end']:g}"
     return name.replace(".", "p")
 
 

@@ -27,7 +27,7 @@ def test_tiny_paper_sweep_builds_the_report(tmp_path):
     assert len(summary) == 5 and set(summary.k2) == {0.0, 0.07}
     assert summary.ramp.sum() == 1
     for name in ("report.md", "tilt_table.md", "gait_stats.md", "ramps.md", "fig_gait_vs_speed.png",
-                 "fig_pitch_amplitude.png", "fig_ramp_k2-0p07_accel_a0p5_s0.png"):
+                 "fig_pitch_amplitude.png", "fig_ramp_k2-0p07_accel_a0p5_s0_0p5-2p5.png"):
         assert (out / name).stat().st_size > 0, name
     table = (out / "tilt_table.md").read_text()
     assert "rule:" in table
@@ -62,7 +62,7 @@ def test_report_survives_a_ramp_that_falls_before_its_first_stride(tmp_path):
       speed: [{start: 2.5, end: 0.5, accel: 0.5, hold: 1}]
 """)
     assert summary[summary.ramp].status.tolist() == ["fell"]
-    assert (out / "fig_ramp_k2-0p07_decel_a0p5_s0.png").stat().st_size > 0
+    assert (out / "fig_ramp_k2-0p07_decel_a0p5_s0_2p5-0p5.png").stat().st_size > 0
     assert "**fell at t = 0.00 s**; no complete stride" in (out / "ramps.md").read_text()
 
 
@@ -75,6 +75,14 @@ def test_report_of_ramps_only(tmp_path):
     assert summary.ramp.all()
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
     assert (out / "report.md").stat().st_size > 0 and not (out / "fig_gait_vs_speed.png").exists()
+
+
+def test_ramp_figures_of_one_seed_and_rate_from_different_speeds_do_not_collide():
+    from gaitsim.report import ramp_figure_name
+    base = {"k2": 0.07, "ramp_kind": "decel", "ramp_accel": 0.14, "seed": 0}
+    assert ramp_figure_name({**base, "ramp_start": 2.7, "ramp_end": 0.23}) == "fig_ramp_k2-0p07_decel"
+    names = {ramp_figure_name({**base, "ramp_start": v, "ramp_end": 0.23}) for v in (1.08, 1.48, 2.7)}
+    assert len(names) == 3, names
 
 
 def test_gait_example_is_the_purest_then_most_typical_episode():
