@@ -137,20 +137,11 @@ def _in_order(seq: list[str], wanted: list[str]) -> bool:
 
 
 @pytest.mark.slow
-def test_slow_ramps_go_through_the_paper_sequence():
-    """0.05 m/s^2 (seed 1): accelerating walk -> trot -> canter -> gallop, decelerating the reverse."""
-    up = _families(["speed={start: 0.23, end: 2.7, accel: 0.05, hold: 10}", "duration=73", "seed=1"])
-    down = _families(["speed={start: 2.7, end: 0.23, accel: 0.05, hold: 10}", "duration=73", "seed=1"])
+@pytest.mark.parametrize("accel, duration, seed", [(0.05, 73, 1), (0.14, 39, 0)])   # slow; the paper's rate
+def test_ramps_go_through_the_paper_sequence(accel, duration, seed):
+    """Accelerating walk -> trot -> canter -> gallop, decelerating the reverse, at both ramp rates."""
+    up = _families([f"speed={{start: 0.23, end: 2.7, accel: {accel}, hold: 10}}", f"duration={duration}", f"seed={seed}"])
+    down = _families([f"speed={{start: 2.7, end: 0.23, accel: {accel}, hold: 10}}", f"duration={duration}", f"seed={seed}"])
     assert _in_order(up, ["walk", "trot", "canter", "gallop"]), up
     assert _in_order(down, ["gallop", "canter", "trot", "walk"]), down
     assert up[0] == "walk" and down[-1] == "walk"
-
-
-@pytest.mark.slow
-def test_paper_rate_ramps_go_through_the_paper_sequence():
-    """0.14 m/s^2, the paper's rate (seed 0): the canter appears between trot and gallop both ways."""
-    up = _families(["speed={start: 0.23, end: 2.7, accel: 0.14, hold: 10}", "duration=39", "seed=0"])
-    down = _families(["speed={start: 2.7, end: 0.23, accel: 0.14, hold: 10}", "duration=39", "seed=0"])
-    assert _in_order(up, ["walk", "trot", "canter", "gallop"]), up
-    assert _in_order(down, ["gallop", "canter", "trot", "walk"]), down
-    assert down[-1] == "walk"
