@@ -1,0 +1,78 @@
+"""Figure: the slow trot's lags on the way down, by where the deceleration started (gap 5).
+
+    gaitsim sweep studies/decel_history.yaml && python studies/decel_history_figure.py results/decel_history \
+        --out docs/figures/fig_decel_history
+
+For every deceleration in the sweep folder, the mean of the two diagonal pairs' lags of each trot stride
+below 1.1 m/s target, against the target speed; one line per episode, coloured by the walk it ends in
+(the last run of 3 or more walk strides), one panel per (start speed, rate). Lag > 0: the fore leg of a
+pair lifts first (the LS-walk's side); < 0 the hind leg (the DS-walk's).
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from gaitsim.analysis.summary import gait_timeline, timeline_runs
+from gaitsim.record import read_episode
+from gaitsim.report import _episode_files, _params
+
+WALKS = ("LS-walk", "DS-walk")
+
+
+def final_walk(timeline: list[dict]) -> str:
+    """The walk of the last run of >= 3 walk strides, or 'none'."""
+    runs = [g for g, _, _, n in timeline_runs(timeline) if g in WALKS and n >= 3]
+    return runs[-1] if runs else "none"
+
+
+def trot_lags(timeline: list[dict], below: float = 1.1) -> tuple[np.ndarray, np.ndarray]:
+    """(target speed, mean pair lag) of the trot strides below ``below`` m/s target."""
+    rows = [(s["speed_target"], 0.5 * (s["lag1"] + s["lag2"])) for s in timeline
+            if s["gait"] == "trot" and s["speed_target"] < below]
+    return (np.array([r[0] for r in rows]), np.array([r[1] for r in rows])) if rows else (np.array([]), np.array([]))
+
+
+def decelerations(folder: Path) -> list[dict]:
+    out = []
+    for f in _episode_files(folder):
+        traces, attrs = read_episode(f)
+        p = _params(attrs)
+        if p["ramp"] and p["ramp_kind"] == "decel":
+            tl = gait_timeline(traces, attrs)
+            out.append({**p, "walk": final_walk(tl), "lags": trot_lags(tl)})
+    return out
+
+
+def figure(rows: list[dict], path: Path) -> list[Path]:
+    from gaitsim.figures import GAIT_COLOURS, plt, save
+    panels = sorted({(r["ramp_start"], r["ramp_accel"]) for r in rows}, key=lambda k: (-k[1], k[0]))
+    fig, axes = plt.subplots(1, len(panels), figsize=(3.0 * len(panels), 3.0), sharey=True, squeeze=False)
+    for ax, (start, accel) in zip(axes[0], panels):
+        mine = [r for r in rows if (r["ramp_start"], r["ramp_accel"]) == (start, accel)]
+        for r in mine:
+            ax.plot(*r["lags"], color=GAIT_COLOURS.get(r["walk"], "0.5"), lw=1, alpha=0.8)
+        counts = ", ".join(f"{w} {sum(r['walk'] == w for r in mine)}" for w in WALKS)
+        ax.set_title(f"from {start:g} m/s at {accel:g} m/s$^2$\n{counts}", fontsize=9)
+        ax.axhline(0, color="0.6", lw=0.5)
+        ax.invert_xaxis()   # time runs left to right on a deceleration
+        ax.set_xlabel("target speed [m/s]")
+    axes[0][0].set_ylabel("trot strides' mean pair lag [stride]\n+ fore first (LS side), - hind first (DS side)")
+    for w in WALKS:
+        axes[0][-1].plot([], [], color=GAIT_COLOURS[w], label=f"ends in {w}")
+    axes[0][-1].legend(fontsize=8)
+    fig.suptitle("Which walk ends a deceleration: the slow trot's lags by history (docs/reproduction.md, gap 5)",
+                 fontsize=10, y=1.08)
+    return save(fig, path)
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("folder", type=Path)
+    ap.add_argument("--out", type=Path, default=Path("results/fig_decel_history"))
+    args = ap.parse_args()
+    rows = decelerations(args.folder)
+    for p in figure(rows, args.out):
+        print("wrote", p)
