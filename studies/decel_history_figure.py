@@ -15,9 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitsim.analysis.summary import gait_timeline, timeline_runs
-from gaitsim.record import read_episode
-from gaitsim.report import _episode_files, _params
+from gaitsim.analysis.summary import timeline_runs
+from gaitsim.report import collect
 
 WALKS = ("LS-walk", "DS-walk")
 
@@ -36,14 +35,10 @@ def trot_lags(timeline: list[dict], below: float = 1.1) -> tuple[np.ndarray, np.
 
 
 def decelerations(folder: Path) -> list[dict]:
-    out = []
-    for f in _episode_files(folder):
-        traces, attrs = read_episode(f)
-        p = _params(attrs)
-        if p["ramp"] and p["ramp_kind"] == "decel":
-            tl = gait_timeline(traces, attrs)
-            out.append({**p, "walk": final_walk(tl), "lags": trot_lags(tl)})
-    return out
+    """The sweep folder's decelerations (the report's ramp records) with their final walk and trot lags."""
+    _, ramps, _ = collect(folder)
+    return [{**r, "walk": final_walk(r["timeline"]), "lags": trot_lags(r["timeline"])}
+            for r in ramps if r["ramp_kind"] == "decel"]
 
 
 def figure(rows: list[dict], path: Path) -> list[Path]:
