@@ -271,9 +271,9 @@ def ramp_figure_name(r: dict) -> str:
     name = f"fig_ramp_k2-{r['k2']:g}_{r['ramp_kind']}"
     if not (abs(r["ramp_accel"] - 0.14) < 1e-9 and r["seed"] == 0):
         name += f"_a{r['ramp_accel']:g}_s{r['seed']}"
-    ends = sorted((r.get("ramp_start", 0.23), r.get("ramp_end", 2.7)))
-    if not (abs(ends[0] - 0.23) < 1e-9 and abs(ends[1] - 2.7) < 1e-9):
-        name += f"_{r['ramp_start']:g}-{r['ramp_end']:g}"
+    start, end = r.get("ramp_start", 0.23), r.get("ramp_end", 2.7)
+    if {round(start, 6), round(end, 6)} != {0.23, 2.7}:
+        name += f"_{start:g}-{end:g}"
     return name.replace(".", "p")
 
 

@@ -10,25 +10,25 @@ sweep:
   - set: {duration: 19}
     grid:
       speed: [{start: 1.08, end: 0.23, accel: 0.14, hold: 5}]
-      seed: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      seed: &seeds12 [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
   - set: {duration: 22}
     grid:
       speed: [{start: 1.48, end: 0.23, accel: 0.14, hold: 5}]
-      seed: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      seed: *seeds12
   - set: {duration: 24}
     grid:
       speed: [{start: 1.85, end: 0.23, accel: 0.14, hold: 5}]
-      seed: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      seed: *seeds12
   - set: {duration: 30}
     grid:
       speed: [{start: 2.7, end: 0.23, accel: 0.14, hold: 5}]
-      seed: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      seed: *seeds12
   # the same from a trot at the slower rate, 0.05 m/s^2 (seeds 0-5)
   - set: {duration: 31}
     grid:
       speed: [{start: 1.08, end: 0.23, accel: 0.05, hold: 5}]
-      seed: [0, 1, 2, 3, 4, 5]
+      seed: &seeds6 [0, 1, 2, 3, 4, 5]
   - set: {duration: 39}
     grid:
       speed: [{start: 1.48, end: 0.23, accel: 0.05, hold: 5}]
-      seed: [0, 1, 2, 3, 4, 5]
+      seed: *seeds6

@@ -29,9 +29,9 @@ def final_walk(timeline: list[dict]) -> str:
 
 def trot_lags(timeline: list[dict], below: float = 1.1) -> tuple[np.ndarray, np.ndarray]:
     """(target speed, mean pair lag) of the trot strides below ``below`` m/s target."""
-    rows = [(s["speed_target"], 0.5 * (s["lag1"] + s["lag2"])) for s in timeline
-            if s["gait"] == "trot" and s["speed_target"] < below]
-    return (np.array([r[0] for r in rows]), np.array([r[1] for r in rows])) if rows else (np.array([]), np.array([]))
+    rows = np.array([(s["speed_target"], 0.5 * (s["lag1"] + s["lag2"])) for s in timeline
+                     if s["gait"] == "trot" and s["speed_target"] < below]).reshape(-1, 2)
+    return rows[:, 0], rows[:, 1]
 
 
 def decelerations(folder: Path) -> list[dict]:
