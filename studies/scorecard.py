@@ -1,0 +1,83 @@
+"""Tuning helper: score finished sweep folders against the paper's claims, one row each.
+
+    python studies/scorecard.py results/paper results/paper_k2-0.08
+
+The claims traded against each other by the candidate settings of docs/reproduction.md, section 6:
+k2 = 0 trots everywhere; steady gaits at constant speed (counts, the canters' and the gallops'
+speeds); the unusual canters at the top target; the ramps' sequences (a gait counts when it holds
+>= 5 strides in a row, as in the report's ramps.md) and the walk a deceleration ends in; the 3x3
+rule share. Reads only the HDF5 files (gaitsim.report.collect), so any folder of any study works.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from gaitsim.analysis.summary import timeline_runs
+from gaitsim.analysis.table import rule_share
+from gaitsim.report import collect
+
+CLASS = {"LS-walk": "walk", "DS-walk": "walk", "trot": "trot", "R-canter": "canter", "L-canter": "canter",
+         "RT-gallop": "gallop", "LT-gallop": "gallop", "U-canter-1": "U", "U-canter-2": "U"}
+ACCEL_SEQUENCE = ("walk", "trot", "canter", "gallop")  # the paper's Fig. 4, accelerating
+DECEL_SEQUENCE = ("gallop", "canter", "trot", "walk")
+
+
+def established(timeline: list[dict], min_strides: int = 5) -> list[str]:
+    """The gaits a ramp held for >= min_strides strides in a row, in order, repeats merged."""
+    out: list[str] = []
+    for g, _, _, n in timeline_runs(timeline):
+        if n >= min_strides and (not out or out[-1] != g):
+            out.append(g)
+    return out
+
+
+def follows(gaits: list[str], sequence: tuple[str, ...]) -> bool:
+    """True when the gait classes of ``gaits`` contain ``sequence`` in order (other gaits between allowed)."""
+    it = iter(CLASS.get(g, g) for g in gaits)
+    return all(any(c == want for c in it) for want in sequence)
+
+
+def _range(d: pd.DataFrame) -> str:
+    return f"{d.speed.min():.2f}-{d.speed.max():.2f}" if len(d) else "-"
+
+
+def score(out: Path) -> dict:
+    df, ramps, st = collect(out)
+    const = df[~df.ramp.astype(bool)]
+    ok = const[const.status == "ok"]
+    off, on = ok[ok.k2 == 0], ok[ok.k2 > 0]
+    steady = on[on.steady.astype(bool)]
+    cls = steady.gait.map(CLASS)
+    top = on[on.speed_param >= on.speed_param.max() - 1e-9] if len(on) else on
+    row = {"folder": str(out),
+           "k2=0 trot": f"{int((off.gait == 'trot').sum())}/{len(off)}",
+           "falls": int((const.status != "ok").sum()),
+           "LS": int((steady.gait == "LS-walk").sum()), "DS": int((steady.gait == "DS-walk").sum()),
+           "trot": int((cls == "trot").sum()),
+           "canter": int((cls == "canter").sum()), "canter m/s": _range(steady[cls == "canter"]),
+           "gallop": int((cls == "gallop").sum()), "gallop m/s": _range(steady[cls == "gallop"]),
+           "U": int((cls == "U").sum()),
+           "U at top": f"{int((top.steady.astype(bool) & top.gait.map(CLASS).eq('U')).sum())}/{len(top)}"}
+    for kind, seq in (("accel", ACCEL_SEQUENCE), ("decel", DECEL_SEQUENCE)):
+        rs = [r for r in ramps if r["k2"] > 0 and r["ramp_kind"] == kind and abs(r["ramp_accel"] - 0.14) < 1e-9]
+        seqs = [established(r["timeline"]) for r in rs if r["status"] == "ok"]
+        row[f"{kind} 0.14 full"] = f"{sum(follows(s, seq) for s in seqs)}/{len(rs)}"
+        if kind == "decel":
+            ends = [s[-1] for s in seqs if s]
+            row["decel ends DS"] = f"{ends.count('DS-walk')}/{len(rs)}"
+    n, d = rule_share(on)
+    row["3x3"] = f"{n}/{d} ({100 * n / max(d, 1):.0f}%)"
+    return row
+
+
+def main(folders: list[str]) -> None:
+    rows = [score(Path(f)) for f in folders]
+    with pd.option_context("display.width", 250, "display.max_columns", 30):
+        print(pd.DataFrame(rows).set_index("folder").T.to_string())
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
