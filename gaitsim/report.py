@@ -23,7 +23,7 @@ from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, episode_footfalls, footfall_gait
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
-from gaitsim.analysis.summary import _analysis_config, gait_timeline, summarize, timeline_runs
+from gaitsim.analysis.summary import _analysis_config, established_gaits, gait_timeline, summarize, timeline_runs
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
@@ -252,10 +252,7 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
             else:
                 merged.append(x)
         text = " -> ".join(f"{g} ({a:.2f}-{b:.2f} m/s, {n} strides)" for g, a, b, n in merged)
-        established = []  # gaits that held >= 5 strides in a row, in order, with the speed they set in at
-        for g, a, _, n in seq:
-            if n >= 5 and (not established or established[-1][0] != g):
-                established.append((g, a))
+        established = established_gaits(r["timeline"])
         text = ("**" + " -> ".join(f"{g} ({a:.2f})" for g, a in established) + "** (gaits held >= 5 strides, "
                 "target speed where each set in); stride by stride: " + text) if seq else "no complete stride"
         ended = f" **{_ended(r)}**;" if _ended(r) else ""

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from gaitsim.analysis.summary import timeline_runs
+from gaitsim.analysis.summary import established_gaits
 from gaitsim.analysis.table import rule_share
 from gaitsim.report import collect
 
@@ -25,13 +25,9 @@ ACCEL_SEQUENCE = ("walk", "trot", "canter", "gallop")  # the paper's Fig. 4, acc
 DECEL_SEQUENCE = ("gallop", "canter", "trot", "walk")
 
 
-def established(timeline: list[dict], min_strides: int = 5) -> list[str]:
-    """The gaits a ramp held for >= min_strides strides in a row, in order, repeats merged."""
-    out: list[str] = []
-    for g, _, _, n in timeline_runs(timeline):
-        if n >= min_strides and (not out or out[-1] != g):
-            out.append(g)
-    return out
+def established(timeline: list[dict]) -> list[str]:
+    """The gaits a ramp held for >= 5 strides in a row, in order (as in the report's ramps.md)."""
+    return [g for g, _ in established_gaits(timeline)]
 
 
 def follows(gaits: list[str], sequence: tuple[str, ...]) -> bool:

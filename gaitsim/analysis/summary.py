@@ -179,3 +179,13 @@ def timeline_runs(timeline: list[dict]) -> list[list]:
         else:
             runs.append([s["gait"], s["speed_target"], s["speed_target"], 1])
     return runs
+
+
+def established_gaits(timeline: list[dict], min_strides: int = 5) -> list[tuple[str, float]]:
+    """The gaits a ramp held for >= min_strides strides in a row, in order, repeats merged:
+    (gait, target speed where it set in)."""
+    out: list[tuple[str, float]] = []
+    for g, first, _, n in timeline_runs(timeline):
+        if n >= min_strides and (not out or out[-1][0] != g):
+            out.append((g, first))
+    return out
