@@ -15,12 +15,11 @@ from pathlib import Path
 
 import pandas as pd
 
+from gaitsim.analysis.gaits import FAMILY, follows
 from gaitsim.analysis.summary import established_gaits
 from gaitsim.analysis.table import rule_share
 from gaitsim.report import collect
 
-CLASS = {"LS-walk": "walk", "DS-walk": "walk", "trot": "trot", "R-canter": "canter", "L-canter": "canter",
-         "RT-gallop": "gallop", "LT-gallop": "gallop", "U-canter-1": "U", "U-canter-2": "U"}
 ACCEL_SEQUENCE = ("walk", "trot", "canter", "gallop")  # the paper's Fig. 4, accelerating
 DECEL_SEQUENCE = ("gallop", "canter", "trot", "walk")
 
@@ -28,12 +27,6 @@ DECEL_SEQUENCE = ("gallop", "canter", "trot", "walk")
 def established(timeline: list[dict]) -> list[str]:
     """The gaits a ramp held for >= 5 strides in a row, in order (as in the report's ramps.md)."""
     return [g for g, _ in established_gaits(timeline)]
-
-
-def follows(gaits: list[str], sequence: tuple[str, ...]) -> bool:
-    """True when the gait classes of ``gaits`` contain ``sequence`` in order (other gaits between allowed)."""
-    it = iter(CLASS.get(g, g) for g in gaits)
-    return all(any(c == want for c in it) for want in sequence)
 
 
 def _range(d: pd.DataFrame) -> str:
@@ -46,7 +39,7 @@ def score(out: Path) -> dict:
     ok = const[const.status == "ok"]
     off, on = ok[ok.k2 == 0], ok[ok.k2 > 0]
     steady = on[on.steady.astype(bool)]
-    cls = steady.gait.map(CLASS)
+    cls = steady.gait.map(FAMILY)
     top = on[on.speed_param >= on.speed_param.max() - 1e-9] if len(on) else on
     row = {"folder": str(out),
            "k2=0 trot": f"{int((off.gait == 'trot').sum())}/{len(off)}",
@@ -55,8 +48,8 @@ def score(out: Path) -> dict:
            "trot": int((cls == "trot").sum()),
            "canter": int((cls == "canter").sum()), "canter m/s": _range(steady[cls == "canter"]),
            "gallop": int((cls == "gallop").sum()), "gallop m/s": _range(steady[cls == "gallop"]),
-           "U": int((cls == "U").sum()),
-           "U at top": f"{int((top.steady.astype(bool) & top.gait.map(CLASS).eq('U')).sum())}/{len(top)}"}
+           "U": int((cls == "unusual canter").sum()),
+           "U at top": f"{int((top.steady.astype(bool) & top.gait.map(FAMILY).eq('unusual canter')).sum())}/{len(top)}"}
     for kind, seq in (("accel", ACCEL_SEQUENCE), ("decel", DECEL_SEQUENCE)):
         rs = [r for r in ramps if r["k2"] > 0 and r["ramp_kind"] == kind and abs(r["ramp_accel"] - 0.14) < 1e-9]
         seqs = [established(r["timeline"]) for r in rs if r["status"] == "ok"]

@@ -4,7 +4,7 @@ import pytest
 
 from gaitsim.analysis import GAIT_TABLE, strides
 from gaitsim.analysis.events import rising_edges
-from gaitsim.analysis.gaits import episode_gait
+from gaitsim.analysis.gaits import episode_gait, follows
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
 
 # swing-onset phase of (LF, RF, LH, RH) for each gait, lags of 0.2 where a pair splits
@@ -151,3 +151,11 @@ def test_level_threshold_sensitivity_renames_from_the_lags():
     md = level_threshold_sensitivity(st, 10, thresholds=(0.04, 0.05))
     assert "| R-canter | 0 | 1 |" in md and "| RT-gallop | 1 | 0 |" in md and "| trot | 1 | 1 |" in md
     assert relabel_episodes(st, 0.05, 13).steady.sum() == 0     # 12 strides are not 13 in a row
+
+
+def test_follows_needs_every_family_in_order():
+    """A ramp's gaits against the paper's Fig. 4 sequence: every family, in order, others between allowed."""
+    assert follows(["LS-walk", "trot", "R-canter", "U-canter-2", "RT-gallop"], ("walk", "trot", "canter", "gallop"))
+    assert not follows(["DS-walk", "trot", "R-canter", "U-canter-1"], ("walk", "trot", "canter", "gallop"))  # no gallop
+    assert not follows(["DS-walk", "trot", "RT-gallop", "L-canter"], ("walk", "trot", "canter", "gallop"))  # canter after
+    assert follows(["U-canter-1", "LT-gallop", "L-canter", "trot", "LS-walk"], ("gallop", "canter", "trot", "walk"))

@@ -9,6 +9,7 @@ import pytest
 from gaitsim import run_episode
 from gaitsim.analysis import summarize
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER
+from gaitsim.analysis.gaits import FAMILY, follows
 from gaitsim.config import load_config
 from tests.conftest import ROOT
 
@@ -117,23 +118,17 @@ def test_both_unusual_canters_at_the_top_speed():
 
 
 def _families(overrides) -> list[str]:
-    """A ramp's gait families in order: runs of >= 3 strides, walk/canter/gallop leads merged."""
+    """A ramp's gait families in order: runs of >= 3 strides, walk/canter/gallop leads merged
+    (unusual canters left out)."""
     from gaitsim.analysis.summary import gait_timeline, timeline_runs
     r = run_episode(load_config(MODEL, overrides))
     assert r.status == "ok", r.reason
-    fam = {"LS-walk": "walk", "DS-walk": "walk", "R-canter": "canter", "L-canter": "canter",
-           "RT-gallop": "gallop", "LT-gallop": "gallop", "trot": "trot"}
     out = []
     for g, _, _, n in timeline_runs(gait_timeline(r.traces, r.attrs())):
-        f = fam.get(g)
-        if n >= 3 and f and (not out or out[-1] != f):
+        f = FAMILY.get(g)
+        if n >= 3 and f and f != "unusual canter" and (not out or out[-1] != f):
             out.append(f)
     return out
-
-
-def _in_order(seq: list[str], wanted: list[str]) -> bool:
-    it = iter(seq)
-    return all(any(x == w for x in it) for w in wanted)
 
 
 @pytest.mark.slow
@@ -142,6 +137,6 @@ def test_ramps_go_through_the_paper_sequence(accel, duration, seed):
     """Accelerating walk -> trot -> canter -> gallop, decelerating the reverse, at both ramp rates."""
     up = _families([f"speed={{start: 0.23, end: 2.7, accel: {accel}, hold: 10}}", f"duration={duration}", f"seed={seed}"])
     down = _families([f"speed={{start: 2.7, end: 0.23, accel: {accel}, hold: 10}}", f"duration={duration}", f"seed={seed}"])
-    assert _in_order(up, ["walk", "trot", "canter", "gallop"]), up
-    assert _in_order(down, ["gallop", "canter", "trot", "walk"]), down
+    assert follows(up, ["walk", "trot", "canter", "gallop"]), up
+    assert follows(down, ["gallop", "canter", "trot", "walk"]), down
     assert up[0] == "walk" and down[-1] == "walk"

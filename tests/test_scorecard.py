@@ -1,4 +1,4 @@
-"""studies/scorecard.py: the ramp sequences it scores against the paper's Fig. 4."""
+"""studies/scorecard.py: the gaits a ramp established, as the scorecard counts them."""
 import sys
 
 from tests.conftest import ROOT
@@ -20,10 +20,3 @@ def _timeline(*runs):
 def test_established_keeps_runs_of_five_strides_and_merges_repeats():
     tl = _timeline(("DS-walk", 6), ("trot", 2), ("DS-walk", 5), ("trot", 9), ("R-canter", 4), ("RT-gallop", 5))
     assert sc.established(tl) == ["DS-walk", "trot", "RT-gallop"]  # the 2-trot and 4-canter runs drop out
-
-
-def test_follows_needs_every_class_in_order():
-    assert sc.follows(["LS-walk", "trot", "R-canter", "U-canter-2", "RT-gallop"], sc.ACCEL_SEQUENCE)
-    assert not sc.follows(["DS-walk", "trot", "R-canter", "U-canter-1"], sc.ACCEL_SEQUENCE)  # no gallop
-    assert not sc.follows(["DS-walk", "trot", "RT-gallop", "L-canter"], sc.ACCEL_SEQUENCE)  # canter after
-    assert sc.follows(["U-canter-1", "LT-gallop", "L-canter", "trot", "LS-walk"], sc.DECEL_SEQUENCE)

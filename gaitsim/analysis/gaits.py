@@ -44,6 +44,16 @@ DESCRIPTION = {
     "RT-gallop": "right-lead transverse gallop, LF-RF-LH-RH",
     "LT-gallop": "left-lead transverse gallop, LF-RH-LH-RF",
 }
+# The paper's main gaits, mirror images merged (its Fig. 4 sequences are written in these).
+FAMILY = {"LS-walk": "walk", "DS-walk": "walk", "trot": "trot", "R-canter": "canter", "L-canter": "canter",
+          "RT-gallop": "gallop", "LT-gallop": "gallop", "U-canter-1": "unusual canter",
+          "U-canter-2": "unusual canter"}
+
+
+def follows(gaits: list[str], families: tuple[str, ...] | list[str]) -> bool:
+    """True when the families of ``gaits`` contain ``families`` in this order (others between allowed)."""
+    it = iter(FAMILY.get(g, g) for g in gaits)
+    return all(any(f == want for f in it) for want in families)
 
 
 def lag_state(lag: float, level_threshold: float) -> str:
