@@ -58,7 +58,8 @@ speed_map:
   - {speed: 2.26, stance_hip_target: -1.05, stance_hip_kp: 15.0, s: 1.45, stance_length_kp: 2000, swing_length_target: 0.106}
   - {speed: 2.70, stance_hip_target: -1.10, stance_hip_kp: 17.0, s: 1.45, stance_length_kp: 2500, swing_length_target: 0.095}
 physics:
-  timestep: 0.001
+  timestep: 0.0005           # s; 1 ms (before session 9) under-resolves the canter band: most seeds trot there
+                           # at 1 ms and canter at 0.5 and 0.25 ms (docs/modelling-choices.md, time step)
   solver_iterations: 50
   gravity: 9.81
   ground_friction: 1.0

@@ -102,7 +102,7 @@ def test_nan_state_is_diverged_at_that_time(monkeypatch, tmp_path):
         if v.dtype.kind == "f":
             assert np.isfinite(v).all(), k
     a = attrs_of(r.save(tmp_path / "d.h5"))
-    assert a["status"] == "diverged" and a["end_time"] == pytest.approx(0.25)
+    assert a["status"] == "diverged" and a["end_time"] == pytest.approx(250 * cfg.physics.timestep)
 
 
 def test_real_divergence_writes_file_and_exits_1(tmp_path):

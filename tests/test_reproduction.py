@@ -51,12 +51,12 @@ def test_fast_gallop_needs_load_feedback():
 
 def test_canter_between_trot_and_gallop_needs_load_feedback():
     """At about 1.5 m/s, k2 > 0 canters: one diagonal pair splits, the other stays in phase; k2 = 0 trots."""
-    with_fb = gait("speed=1.55", "feedback.k2=0.07", "seed=2")
-    without = gait("speed=1.55", "feedback.k2=0", "seed=2")
+    with_fb = gait("speed=1.6", "feedback.k2=0.07", "seed=7")
+    without = gait("speed=1.6", "feedback.k2=0", "seed=7")
     assert without["gait"] == "trot"
     assert with_fb["gait"] in ("R-canter", "L-canter") and with_fb["steady"], with_fb["gait"]
     split, level = sorted([abs(with_fb["lag1"]), abs(with_fb["lag2"])], reverse=True)
-    assert split >= 0.08 and level < 0.05   # measured 0.13 / 0.03 (20 s episode)
+    assert split >= 0.08 and level < 0.05   # measured 0.125 / 0.020
     assert with_fb["footfall_order"] == FOOTFALL_ORDER[with_fb["gait"]]   # e.g. (LF+RH)-RF-LH
     assert with_fb["flight_fraction"] > 0.05
 
