@@ -21,6 +21,8 @@ speed_map:
   - {speed: 2.26, stance_hip_target: -1.05, stance_hip_kp: 15.0, s: 1.15, stance_length_kp: 2000, swing_length_target: 0.117}
   - {speed: 2.70, stance_hip_target: -1.10, stance_hip_kp: 17.0, s: 1.00, stance_length_kp: 2500, swing_length_target: 0.117}
 report: paper
+physics:
+  timestep: 0.001          # recorded at 1 ms, the shipped step until session 9 (studies/README.md, the time step)
 duration: 20
 analysis:
   warmup: 5

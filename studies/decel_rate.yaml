@@ -4,6 +4,8 @@
 #   gaitsim sweep studies/decel_rate.yaml   -> results/decel_rate/ (16 episodes, under 1 min)
 base: ../configs/model.yaml
 report: paper
+physics:
+  timestep: 0.001          # recorded at 1 ms, the shipped step until session 9 (studies/README.md, the time step)
 duration: 27
 analysis:
   warmup: 5

@@ -4,6 +4,8 @@
 #   gaitsim sweep studies/fast_gait_trade.yaml --set cpg.a=-0.45 --set feedback.k2=0.08 --out results/trade_X
 base: ../configs/model.yaml
 report: paper
+physics:
+  timestep: 0.001          # recorded at 1 ms, the shipped step until session 9 (studies/README.md, the time step)
 duration: 20
 analysis:
   warmup: 5

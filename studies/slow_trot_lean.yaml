@@ -5,6 +5,8 @@
 #   gaitsim sweep studies/slow_trot_lean.yaml --set speed_map.1.stance_hip_target=-0.55 --out results/lean_X
 base: ../configs/model.yaml
 report: paper
+physics:
+  timestep: 0.001          # recorded at 1 ms, the shipped step until session 9 (studies/README.md, the time step)
 duration: 20
 analysis:
   warmup: 5
