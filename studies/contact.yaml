@@ -1,7 +1,7 @@
 # Do the gaits depend on the contact model? The same episodes with less friction (ground 0.7,
 # so 0.7 foot-ground) and with a soft foot contact (1e5 N/m, 300 N s/m: impacts spread over ~2 ms
 # instead of Bullet's rigid contact), which also smooths the foot load the CPG is fed.
-#   gaitsim sweep studies/contact.yaml   -> results/contact/ (about 1 min on 2 cores)
+#   gaitsim sweep studies/contact.yaml   -> results/contact/ (about 2 min on 2 cores)
 # Result in docs/reproduction.md, section 2 (numerical settings and contact).
 base: ../configs/model.yaml
 report: paper

@@ -1,6 +1,6 @@
 # Which walk ends a deceleration, by where it starts: 0.14 m/s^2 down to 0.23 m/s from a trot
 # (1.08, 1.48 m/s) and from a gallop (1.85, 2.7 m/s), 5 s held at the start, seeds 0-11, k2 = 0.07; and from a trot at 0.05 m/s^2.
-#   gaitsim sweep studies/decel_history.yaml   -> results/decel_history/ (60 episodes, about 2.5 min)
+#   gaitsim sweep studies/decel_history.yaml   -> results/decel_history/ (60 episodes, about 5 min)
 # Result in docs/reproduction.md, section 6, gap 5.
 base: ../configs/model.yaml
 report: paper

@@ -2,7 +2,7 @@
 # (30-47 at constant speed, 10-17 for ramps), on the shipped model. How often each gait appears.
 # (Seeds 12-29 / 2-9 were held out until session 7, then used to choose a = -0.4:
 #  docs/reproduction.md, section 6, gap 2.)
-#   gaitsim sweep studies/held_out_seeds.yaml   -> results/held_out_seeds/ (about 3 min on 2 cores)
+#   gaitsim sweep studies/held_out_seeds.yaml   -> results/held_out_seeds/ (about 5 min on 2 cores)
 base: ../configs/model.yaml
 report: paper
 duration: 20

@@ -1,6 +1,6 @@
 # A second set of held-out initial states (seeds 48-65 at constant speed, 18-25 for ramps), run in
 # session 8 for the k2 check of docs/reproduction.md, section 6, gap 5; same grid as held_out_seeds.yaml.
-#   gaitsim sweep studies/held_out_seeds_2.yaml   -> results/held_out_seeds_2/ (184 episodes, about 3 min)
+#   gaitsim sweep studies/held_out_seeds_2.yaml   -> results/held_out_seeds_2/ (184 episodes, about 5 min)
 #   ... --set feedback.k2=0.075 --out results/held_out_seeds_2_k2-0.075      (the k2 > 0 part at 0.075)
 base: ../configs/model.yaml
 report: paper

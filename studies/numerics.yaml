@@ -1,7 +1,7 @@
 # Are the gaits physics or numerics? The same episodes with a halved time step (0.25 ms against the
 # shipped 0.5 ms; before session 9, 1 ms against 0.5 ms) and doubled
 # solver iterations (the CPG is integrated at the physics step, so the step halves for it too).
-#   gaitsim sweep studies/numerics.yaml   -> results/numerics/ (about 3 min on 2 cores)
+#   gaitsim sweep studies/numerics.yaml   -> results/numerics/ (about 6 min on 2 cores)
 # Result in docs/reproduction.md, section 2 (numerical settings and contact).
 base: ../configs/model.yaml
 report: paper
