@@ -15,16 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitsim.analysis.summary import timeline_runs
+from gaitsim.analysis.summary import final_walk
 from gaitsim.report import collect
 
 WALKS = ("LS-walk", "DS-walk")
-
-
-def final_walk(timeline: list[dict]) -> str:
-    """The walk of the last run of >= 3 walk strides, or 'none'."""
-    runs = [g for g, _, _, n in timeline_runs(timeline) if g in WALKS and n >= 3]
-    return runs[-1] if runs else "none"
 
 
 def trot_lags(timeline: list[dict], below: float = 1.1) -> tuple[np.ndarray, np.ndarray]:

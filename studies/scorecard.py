@@ -5,7 +5,8 @@
 The claims traded against each other by the candidate settings of docs/reproduction.md, section 6:
 k2 = 0 trots everywhere; steady gaits at constant speed (counts, the canters' and the gallops'
 speeds); the unusual canters at the top target; the ramps' sequences (a gait counts when it holds
->= 5 strides in a row, as in the report's ramps.md) and the walk a deceleration ends in; the 3x3
+>= 5 strides in a row, as in the report's ramps.md) and the walk a deceleration ends in (its last run of
+>= 3 walk strides, as in studies/decel_history_figure.py); the 3x3
 rule share. Reads only the HDF5 files (gaitsim.report.collect), so any folder of any study works.
 """
 from __future__ import annotations
@@ -16,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from gaitsim.analysis.gaits import FAMILY, follows
-from gaitsim.analysis.summary import established_gaits
+from gaitsim.analysis.summary import established_gaits, final_walk
 from gaitsim.analysis.table import rule_share
 from gaitsim.report import collect
 
@@ -52,10 +53,10 @@ def score(out: Path) -> dict:
            "U at top": f"{int((top.steady.astype(bool) & top.gait.map(FAMILY).eq('unusual canter')).sum())}/{len(top)}"}
     for kind, seq in (("accel", ACCEL_SEQUENCE), ("decel", DECEL_SEQUENCE)):
         rs = [r for r in ramps if r["k2"] > 0 and r["ramp_kind"] == kind and abs(r["ramp_accel"] - 0.14) < 1e-9]
-        seqs = [established(r["timeline"]) for r in rs if r["status"] == "ok"]
-        row[f"{kind} 0.14 full"] = f"{sum(follows(s, seq) for s in seqs)}/{len(rs)}"
+        ok_rs = [r for r in rs if r["status"] == "ok"]
+        row[f"{kind} 0.14 full"] = f"{sum(follows(established(r['timeline']), seq) for r in ok_rs)}/{len(rs)}"
         if kind == "decel":
-            ends = [s[-1] for s in seqs if s]
+            ends = [final_walk(r["timeline"]) for r in ok_rs]
             row["decel ends DS"] = f"{ends.count('DS-walk')}/{len(rs)}"
     n, d = rule_share(on)
     row["3x3"] = f"{n}/{d} ({100 * n / max(d, 1):.0f}%)"

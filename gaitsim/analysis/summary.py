@@ -189,3 +189,10 @@ def established_gaits(timeline: list[dict], min_strides: int = 5) -> list[tuple[
         if n >= min_strides and (not out or out[-1][0] != g):
             out.append((g, first))
     return out
+
+
+def final_walk(timeline: list[dict], min_strides: int = 3) -> str:
+    """The walk a ramp ends in: the gait of its last run of >= min_strides walk strides, or 'none'."""
+    from gaitsim.analysis.gaits import FAMILY
+    runs = [g for g, _, _, n in timeline_runs(timeline) if FAMILY.get(g) == "walk" and n >= min_strides]
+    return runs[-1] if runs else "none"
