@@ -223,9 +223,14 @@ class Body:
             load=tuple(load), contact=tuple(f > 0.0 for f in load),
         )
 
-    def actuate(self, hip_torque, knee_force) -> None:
+    def actuate(self, hip_torque, knee_force, push: float = 0.0) -> None:
+        """Joint torques and forces; ``push`` (N, forward) drives the base chain's x slider: a horizontal
+        force on the body at the torso's pitch hinge (the torso's centre of mass, above the legs')."""
         pb.setJointMotorControlArray(self.robot, self.hips + self.knees, pb.TORQUE_CONTROL,
                                      forces=list(hip_torque) + list(knee_force), physicsClientId=self.client)
+        if push:
+            pb.setJointMotorControl2(self.robot, self.base[0], pb.TORQUE_CONTROL, force=push,
+                                     physicsClientId=self.client)
 
     def step(self) -> None:
         pb.stepSimulation(physicsClientId=self.client)

@@ -191,10 +191,15 @@ class InitialConfig(_Strict):
 
 
 class PerturbationConfig(_Strict):
-    """One kick of the whole body's pitch rate, for stability probes (docs/reproduction.md, gap 1)."""
+    """Probes of the body: one kick of the whole body's pitch rate (stability, docs/reproduction.md,
+    gap 1) and a steady horizontal push (the load shift of an acceleration without one, gap 5)."""
 
     time: Optional[float] = Field(None, ge=0, description="when the pitch rate is kicked, s (None = never)")
     pitch_rate: float = Field(0.0, description="added to the body's pitch rate at `time`, rad/s (positive nose-down)")
+    push: float = Field(0.0, description="steady horizontal force on the body at the torso's pitch hinge (its "
+                                         "centre of mass), N, positive forward; from `push_from` on")
+    push_from: float = Field(0.0, ge=0, description="when the push starts, s")
+    push_until: Optional[float] = Field(None, ge=0, description="when the push ends, s (None = at the end)")
 
 
 class TerminationConfig(_Strict):

@@ -64,6 +64,28 @@ def test_a_pitch_kick_adds_its_rate_at_its_time_and_nothing_before():
     assert 0.7 * 0.5 * (t[i] - 1.0) < d[i] < 1.3 * 0.5 * (t[i] - 1.0), d[i]   # nose-down, 0.5 rad/s
 
 
+def test_a_push_accelerates_the_body_by_f_over_m():
+    """perturbation.push: dropped from 1 m (no ground contact for 0.3 s), 7 N forward from 0.1 to 0.25 s gives the
+    7.0 kg body 1 m/s^2, then nothing; it acts at the torso's pitch hinge, above the legs, so it tips the body nose-down."""
+    base = ["duration=0.3", "speed=1.08", "initial.height=1.0", "initial.startup=0"]
+    a = run_episode(load_config(ROOT / "configs" / "model.yaml", base))
+    b = run_episode(load_config(ROOT / "configs" / "model.yaml", base + ["perturbation.push=7.0",
+                                                                         "perturbation.push_from=0.1",
+                                                                         "perturbation.push_until=0.25"]))
+    t = a.traces["time"]
+    assert not b.traces["legs/contact"].any()
+    dv = b.traces["body/vx"] - a.traces["body/vx"]
+    assert np.array_equal(dv[t < 0.1], np.zeros((t < 0.1).sum()))
+    late = (t > 0.15) & (t < 0.25)
+    slope = np.polyfit(t[late], dv[late], 1)[0]
+    assert 0.85 < slope < 1.15, slope
+    after = t > 0.26   # released: the body coasts (no ground yet) with the 0.15 m/s it gained, no more
+    assert abs(dv[after].mean() - 0.15) < 0.03 and dv[after].max() < 0.17, dv[after]
+    dpitch = b.traces["body/pitch"] - a.traces["body/pitch"]
+    assert np.array_equal(dpitch[t < 0.1], np.zeros((t < 0.1).sum()))
+    assert 0.005 < dpitch[-1] < 0.1, dpitch[-1]   # nose-down (positive), small
+
+
 @pytest.mark.filterwarnings("error")
 @pytest.mark.parametrize("path", EPISODE_CONFIGS, ids=lambda p: p.name)
 def test_every_shipped_config_loads_and_steps(path):
