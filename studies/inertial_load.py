@@ -13,7 +13,9 @@ For every ramp in the folders, per target-speed bin: the measured acceleration (
 fitted to body/vx over the bin), the time-mean hind-minus-fore load (LH + RH - LF - RF, all four feet's
 contact normal forces) and the prediction 2 m a h / L from that acceleration and the mean torso height;
 and the mean of the two pairs' lags of the bin's strides. Constant-speed episodes of the same folders
-give the unaccelerated reference at their target speed (their bin).
+give the unaccelerated reference at their target speed (their bin). Rows are split by k2 and by the
+steady push of `perturbation.push` (N, forward +; studies/push_walk.yaml), which at constant speed loads
+the feet as a deceleration of push / m would: its shift is in hind_minus_fore, not in predicted.
 """
 from __future__ import annotations
 
@@ -62,7 +64,8 @@ def bin_rows(path: Path) -> list[dict]:
             continue
         accel = np.polyfit(t[m], vx[m], 1)[0]
         lags = [0.5 * (s["lag1"] + s["lag2"]) for s in strides if lo <= s["speed_target"] < hi]
-        rows.append({"kind": kind, "k2": cfg.feedback.k2, "seed": cfg.seed, "bin": f"{lo:.1f}-{hi:.1f}",
+        rows.append({"kind": kind, "k2": cfg.feedback.k2, "push": cfg.perturbation.push, "seed": cfg.seed,
+                     "bin": f"{lo:.1f}-{hi:.1f}",
                      "accel": accel, "hind_minus_fore": float(hind_minus_fore[m].mean()),
                      "predicted": 2 * mass * accel * float(z[m].mean()) / spacing,
                      "lag": float(np.nanmean(lags)) if lags else np.nan})
@@ -72,7 +75,7 @@ def bin_rows(path: Path) -> list[dict]:
 def table(folders: list[Path]) -> pd.DataFrame:
     rows = [r for folder in folders for f in sorted(folder.glob("*.h5")) for r in bin_rows(f)]
     df = pd.DataFrame(rows)
-    return df[df.k2 > 0].groupby(["bin", "kind"]).agg(
+    return df[df.k2 > 0].groupby(["bin", "kind", "k2", "push"]).agg(
         n=("seed", "size"), accel=("accel", "mean"), hind_minus_fore=("hind_minus_fore", "mean"),
         predicted=("predicted", "mean"), lag=("lag", "mean")).round(3)
 
