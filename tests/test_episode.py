@@ -86,6 +86,24 @@ def test_a_push_accelerates_the_body_by_f_over_m():
     assert 0.005 < dpitch[-1] < 0.1, dpitch[-1]   # nose-down (positive), small
 
 
+def test_a_forward_push_moves_the_load_from_the_hind_feet_to_the_fore_feet():
+    """Moments about the centre of mass: a steady forward push F at the hinge height h, balanced by the feet's
+    friction, moves 2 F h / L of load from the hind to the fore feet (L the fore-hind spacing, 0.24 m at the
+    hips); walking at 0.23 m/s, +-2 N. The physics behind the deceleration's walk (docs/reproduction.md, gap 5)."""
+    base = ["duration=8", "speed=0.23", "initial.startup=0"]
+    shift, h = {}, []
+    for push in (-2.0, 2.0):
+        r = run_episode(load_config(ROOT / "configs" / "model.yaml", base + [f"perturbation.push={push}"]))
+        assert r.status == "ok", r.reason
+        t, load = r.traces["time"], r.traces["legs/load"]
+        late = t > 3.0
+        shift[push] = (load[late, 2] + load[late, 3] - load[late, 0] - load[late, 1]).mean()   # hind - fore
+        h.append(r.traces["body/z"][late].mean())
+    per_newton = (shift[2.0] - shift[-2.0]) / 4.0
+    predicted = -2 * np.mean(h) / 0.24
+    assert 0.8 * predicted > per_newton > 1.5 * predicted, (per_newton, predicted)
+
+
 @pytest.mark.filterwarnings("error")
 @pytest.mark.parametrize("path", EPISODE_CONFIGS, ids=lambda p: p.name)
 def test_every_shipped_config_loads_and_steps(path):
