@@ -7,6 +7,11 @@ For every deceleration in the sweep folder, the mean of the two diagonal pairs' 
 below 1.1 m/s target, against the target speed; one line per episode, coloured by the walk it ends in
 (the last run of 3 or more walk strides), one panel per (start speed, rate). Lag > 0: the fore leg of a
 pair lifts first (the LS-walk's side); < 0 the hind leg (the DS-walk's).
+
+    gaitsim sweep studies/push_walk.yaml && python studies/decel_history_figure.py results/push_walk --by push \
+        --out docs/figures/fig_push_walk
+
+``--by push``: one panel per (k2, perturbation.push) instead, for the pushed decelerations of push_walk.yaml.
 """
 from __future__ import annotations
 
@@ -15,7 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
+import yaml
+
 from gaitsim.analysis.summary import final_walk
+from gaitsim.record import read_episode
 from gaitsim.report import collect
 
 WALKS = ("LS-walk", "DS-walk")
@@ -28,23 +36,39 @@ def trot_lags(timeline: list[dict], below: float = 1.1) -> tuple[np.ndarray, np.
     return rows[:, 0], rows[:, 1]
 
 
+def _push(path: Path) -> float:
+    """The episode's perturbation.push, N (0 for files made before it existed)."""
+    _, attrs = read_episode(path)
+    return float((yaml.safe_load(attrs["config"]).get("perturbation") or {}).get("push", 0.0))
+
+
 def decelerations(folder: Path) -> list[dict]:
-    """The sweep folder's decelerations (the report's ramp records) with their final walk and trot lags."""
+    """The sweep folder's decelerations (the report's ramp records) with their final walk, trot lags and push."""
     _, ramps, _ = collect(folder)
-    return [{**r, "walk": final_walk(r["timeline"]), "lags": trot_lags(r["timeline"])}
+    return [{**r, "walk": final_walk(r["timeline"]), "lags": trot_lags(r["timeline"]),
+             "push": _push(folder / r["file"])}
             for r in ramps if r["ramp_kind"] == "decel"]
 
 
-def figure(rows: list[dict], path: Path) -> list[Path]:
+PANELS = {  # --by: (key of a deceleration, sort key, panel title)
+    "start": (lambda r: (r["ramp_start"], r["ramp_accel"]), lambda k: (-k[1], k[0]),
+              lambda k: f"from {k[0]:g} m/s at {k[1]:g} m/s$^2$"),
+    "push": (lambda r: (r["k2"], r["push"]), lambda k: k,
+             lambda k: f"k2 = {k[0]:g} /N, push {k[1]:+g} N"),
+}
+
+
+def figure(rows: list[dict], path: Path, by: str = "start") -> list[Path]:
     from gaitsim.figures import GAIT_COLOURS, plt, save
-    panels = sorted({(r["ramp_start"], r["ramp_accel"]) for r in rows}, key=lambda k: (-k[1], k[0]))
+    key, order, title = PANELS[by]
+    panels = sorted({key(r) for r in rows}, key=order)
     fig, axes = plt.subplots(1, len(panels), figsize=(3.0 * len(panels), 3.0), sharey=True, squeeze=False)
-    for ax, (start, accel) in zip(axes[0], panels):
-        mine = [r for r in rows if (r["ramp_start"], r["ramp_accel"]) == (start, accel)]
+    for ax, panel in zip(axes[0], panels):
+        mine = [r for r in rows if key(r) == panel]
         for r in mine:
             ax.plot(*r["lags"], color=GAIT_COLOURS.get(r["walk"], "0.5"), lw=1, alpha=0.8)
         counts = ", ".join(f"{w} {sum(r['walk'] == w for r in mine)}" for w in WALKS)
-        ax.set_title(f"from {start:g} m/s at {accel:g} m/s$^2$\n{counts}", fontsize=9)
+        ax.set_title(f"{title(panel)}\n{counts}", fontsize=9)
         ax.axhline(0, color="0.6", lw=0.5)
         ax.invert_xaxis()   # time runs left to right on a deceleration
         ax.set_xlabel("target speed [m/s]")
@@ -52,7 +76,8 @@ def figure(rows: list[dict], path: Path) -> list[Path]:
     for w in WALKS:
         axes[0][-1].plot([], [], color=GAIT_COLOURS[w], label=f"ends in {w}")
     axes[0][-1].legend(fontsize=8)
-    fig.suptitle("Which walk ends a deceleration: the slow trot's lags by history (docs/reproduction.md, gap 5)",
+    what = {"start": "by history", "push": "by the push during the ramp (forward +)"}[by]
+    fig.suptitle(f"Which walk ends a deceleration: the slow trot's lags {what} (docs/reproduction.md, gap 5)",
                  fontsize=10, y=1.08)
     return save(fig, path)
 
@@ -61,7 +86,8 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("folder", type=Path)
     ap.add_argument("--out", type=Path, default=Path("results/fig_decel_history"))
+    ap.add_argument("--by", choices=sorted(PANELS), default="start", help="one panel per start and rate, or per k2 and push")
     args = ap.parse_args()
     rows = decelerations(args.folder)
-    for p in figure(rows, args.out):
+    for p in figure(rows, args.out, args.by):
         print("wrote", p)

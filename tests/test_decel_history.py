@@ -30,3 +30,21 @@ def test_trot_lags_keep_trot_strides_below_the_speed_and_average_the_pairs():
     v, lag = dh.trot_lags(tl, below=1.1)
     assert list(v) == [1.05, 0.9]                    # the 1.2 m/s trot and the canter stride left out
     assert abs(lag[0] - (-0.025)) < 1e-12 and abs(lag[1] - 0.015) < 1e-12
+
+
+
+def test_figure_draws_one_panel_per_start_or_per_push(tmp_path, monkeypatch):
+    """--by start: a panel per (start speed, rate); --by push: a panel per (k2, push), titled with both."""
+    import gaitsim.figures as gf
+    lags = dh.trot_lags(_strides(("trot", 6, 1.0, -0.03)))
+    rows = [{"ramp_start": 1.85, "ramp_accel": 0.14, "k2": k2, "push": push, "walk": walk, "lags": lags}
+            for k2, push, walk in [(0.07, 0.0, "LS-walk"), (0.07, 1.0, "DS-walk"), (0.08, 0.0, "DS-walk")]]
+    titles, save = [], gf.save
+    monkeypatch.setattr(gf, "save", lambda fig, path: (titles.append([ax.get_title() for ax in fig.axes]),
+                                                       save(fig, path))[1])
+    dh.figure(rows, tmp_path / "by_start")
+    paths = dh.figure(rows, tmp_path / "by_push", by="push")
+    assert len(titles[0]) == 1 and titles[0][0].endswith("LS-walk 1, DS-walk 2")
+    assert [t.split("\n")[0] for t in titles[1]] == [
+        "k2 = 0.07 /N, push +0 N", "k2 = 0.07 /N, push +1 N", "k2 = 0.08 /N, push +0 N"]
+    assert all(p.exists() for p in paths)
