@@ -49,7 +49,8 @@ def _params(attrs: dict) -> dict:
             "ramp_start": float(speed["start"]) if ramp else float("nan"),
             "ramp_end": float(speed["end"]) if ramp else float("nan"),
             "speed_param": float("nan") if ramp else float(speed),
-            "seed": int(cfg["seed"]), "initial_pitch": float(cfg["initial"]["pitch"])}
+            "seed": int(cfg["seed"]), "initial_pitch": float(cfg["initial"]["pitch"]),
+            "push": float((cfg.get("perturbation") or {}).get("push", 0.0))}
 
 
 def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:

@@ -20,10 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-import yaml
-
 from gaitsim.analysis.summary import final_walk
-from gaitsim.record import read_episode
 from gaitsim.report import collect
 
 WALKS = ("LS-walk", "DS-walk")
@@ -36,17 +33,10 @@ def trot_lags(timeline: list[dict], below: float = 1.1) -> tuple[np.ndarray, np.
     return rows[:, 0], rows[:, 1]
 
 
-def _push(path: Path) -> float:
-    """The episode's perturbation.push, N (0 for files made before it existed)."""
-    _, attrs = read_episode(path)
-    return float((yaml.safe_load(attrs["config"]).get("perturbation") or {}).get("push", 0.0))
-
-
 def decelerations(folder: Path) -> list[dict]:
-    """The sweep folder's decelerations (the report's ramp records) with their final walk, trot lags and push."""
+    """The sweep folder's decelerations (the report's ramp records) with their final walk and trot lags."""
     _, ramps, _ = collect(folder)
-    return [{**r, "walk": final_walk(r["timeline"]), "lags": trot_lags(r["timeline"]),
-             "push": _push(folder / r["file"])}
+    return [{**r, "walk": final_walk(r["timeline"]), "lags": trot_lags(r["timeline"])}
             for r in ramps if r["ramp_kind"] == "decel"]
 
 
