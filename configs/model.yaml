@@ -48,9 +48,12 @@ pd:
 # 1500 N/m held to the top, the gallop gave way to canters and trots above 2.1 m/s). cpg.tr and
 # pd.swing.length_kp keep the values above at every speed. A point's values shadow cpg.s,
 # pd.stance.hip_target, pd.stance.hip_kp, pd.stance.length_kp and pd.swing.length_target.
+# The 0.46 m/s point (since session 10; -0.45 rad / 5.5 N m/rad before, the same k2 = 0 speed) runs the
+# slow trot with its feet's load level instead of hind-heavy, so the decelerations end in the paper's
+# D-walk (docs/reproduction.md, section 6, gap 5; docs/modelling-choices.md, speed parameters).
 speed_map:
   - {speed: 0.23, stance_hip_target: -0.30, stance_hip_kp: 4.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 0.46, stance_hip_target: -0.45, stance_hip_kp: 5.5,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
+  - {speed: 0.46, stance_hip_target: -0.30, stance_hip_kp: 8.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
   - {speed: 0.74, stance_hip_target: -0.60, stance_hip_kp: 7.5,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
   - {speed: 1.08, stance_hip_target: -0.75, stance_hip_kp: 9.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
   - {speed: 1.48, stance_hip_target: -0.90, stance_hip_kp: 11.0, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
