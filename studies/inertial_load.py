@@ -23,15 +23,15 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import yaml
 import pandas as pd
+import yaml
 
+from gaitsim.analysis.gaits import LF, LH, RF, RH
 from gaitsim.analysis.summary import gait_timeline
 from gaitsim.config import EpisodeConfig
 from gaitsim.model import Geometry
 from gaitsim.record import EpisodeFileError, read_episode
 
-LF, RF, LH, RH = 0, 1, 2, 3
 BINS = np.arange(0.2, 2.81, 0.2)   # target speed, m/s
 
 
