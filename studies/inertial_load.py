@@ -13,7 +13,8 @@ For every ramp in the folders, per target-speed bin: the measured acceleration (
 fitted to body/vx over the bin), the time-mean hind-minus-fore load (LH + RH - LF - RF, all four feet's
 contact normal forces) and the prediction 2 m a h / L from that acceleration and the mean torso height;
 and the mean of the two pairs' lags of the bin's strides. Constant-speed episodes of the same folders
-give the unaccelerated reference at their target speed (their bin). Rows are split by k2 and by the
+give the unaccelerated reference at their target speed (their bin). A ramp's holds fall into the bins of
+its start and end speeds (after the warm-up), which then read little acceleration. Rows are split by k2 and by the
 steady push of `perturbation.push` (N, forward +; studies/push_walk.yaml), which at constant speed loads
 the feet as a deceleration of push / m would: its shift is in hind_minus_fore, not in predicted.
 """
