@@ -201,6 +201,13 @@ class PerturbationConfig(_Strict):
     push_from: float = Field(0.0, ge=0, description="when the push starts, s")
     push_until: Optional[float] = Field(None, ge=0, description="when the push ends, s (None = at the end)")
 
+    @model_validator(mode="after")
+    def _push_window(self):
+        if self.push_until is not None and self.push_until <= self.push_from:
+            raise KeyProblem("push_until", f"expected a time after perturbation.push_from ({self.push_from:g} s), "
+                                           f"got {self.push_until:g} s: the push would never act")
+        return self
+
 
 class TerminationConfig(_Strict):
     min_height: float = Field(0.03, description="episode ends as 'fell' when the torso centre is lower, m")

@@ -110,6 +110,8 @@ CONFIG_CASES = [
      ["c.yaml:4: key 'model.geometry.torso_length': expected a value > 0"]),
     ("geometry-and-urdf", MINI + "model:\n  urdf: q.urdf\n", ["--set", "model.geometry.hip_x=0.15"],
      ["key 'model.geometry': give either model.urdf or model.geometry, not both"]),
+    ("push-window-empty", MINI + "perturbation: {push: 1.0, push_from: 5, push_until: 2}\n", [],
+     ["key 'perturbation.push_until': expected a time after perturbation.push_from (5 s), got 2 s"]),
 ]
 
 
