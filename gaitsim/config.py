@@ -201,6 +201,11 @@ class PerturbationConfig(_Strict):
     push_from: float = Field(0.0, ge=0, description="when the push starts, s")
     push_until: Optional[float] = Field(None, ge=0, description="when the push ends, s (None = at the end)")
 
+    def push_at(self, t: float) -> float:
+        """The push acting at time t, N (0 outside [push_from, push_until))."""
+        inside = self.push_from <= t and (self.push_until is None or t < self.push_until)
+        return self.push if inside else 0.0
+
     @model_validator(mode="after")
     def _push_window(self):
         if self.push_until is not None and self.push_until <= self.push_from:

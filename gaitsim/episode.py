@@ -117,8 +117,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
                 d["cpg/flexor"][r] = state.cpg.yf
                 d["cpg/extensor"][r] = state.cpg.ye
                 buf.n += 1
-            pushing = kick.push_from <= t and (kick.push_until is None or t < kick.push_until)
-            body.actuate(cmd.hip_torque, cmd.knee_force, kick.push if pushing else 0.0)
+            body.actuate(cmd.hip_torque, cmd.knee_force, kick.push_at(t))
             body.step()
             if stop is not None and step % 1000 == 0 and stop():
                 status, reason = "interrupted", "stopped by the user"

@@ -29,7 +29,8 @@ import yaml
 
 from gaitsim.analysis.gaits import LF, LH, RF, RH
 from gaitsim.analysis.summary import gait_timeline
-from gaitsim.config import EpisodeConfig
+from gaitsim.body import EXPECTED_MASS
+from gaitsim.config import EpisodeConfig, SpeedRamp
 from gaitsim.model import Geometry
 from gaitsim.record import EpisodeFileError, read_episode
 
@@ -37,9 +38,9 @@ BINS = np.arange(0.2, 2.81, 0.2)   # target speed, m/s
 
 
 def body_constants(cfg: EpisodeConfig) -> tuple[float, float]:
-    """(total mass kg, fore-hind hip spacing m) of the body the episode ran on."""
-    g = Geometry(**cfg.model.geometry_changes())
-    return g.torso_mass + 4 * (g.upper_mass + g.lower_mass + g.foot_mass), 2 * g.hip_x
+    """(total mass kg, fore-hind hip spacing m) of the body the episode ran on (every body that runs
+    weighs the paper's 7.0 kg: gaitsim.body checks it)."""
+    return EXPECTED_MASS, 2 * Geometry(**cfg.model.geometry_changes()).hip_x
 
 
 def bin_rows(path: Path) -> list[dict]:
@@ -54,7 +55,7 @@ def bin_rows(path: Path) -> list[dict]:
     t, vx, z = traces["time"], traces["body/vx"], traces["body/z"]
     target, load = traces["body/speed_target"], traces["legs/load"]
     hind_minus_fore = load[:, LH] + load[:, RH] - load[:, LF] - load[:, RF]
-    ramp = not isinstance(cfg.speed, (int, float))
+    ramp = isinstance(cfg.speed, SpeedRamp)
     kind = ("accel" if cfg.speed.end > cfg.speed.start else "decel") if ramp else "constant"
     strides = gait_timeline(traces, attrs)
     keep = t >= cfg.analysis.warmup

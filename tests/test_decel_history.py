@@ -32,7 +32,6 @@ def test_trot_lags_keep_trot_strides_below_the_speed_and_average_the_pairs():
     assert abs(lag[0] - (-0.025)) < 1e-12 and abs(lag[1] - 0.015) < 1e-12
 
 
-
 def test_figure_draws_one_panel_per_start_or_per_push(tmp_path, monkeypatch):
     """--by start: a panel per (start speed, rate); --by push: a panel per (k2, push), titled with both."""
     import gaitsim.figures as gf
