@@ -23,6 +23,18 @@ sweep:
       speed: [1.55, 1.6, 1.65, 2.4, 2.7]
       feedback.k2: [0.0, 0.07]
       seed: [6, 7, 8, 9, 10, 11]
+  # lean probes: a steady horizontal push on the torso (perturbation.push, N; + forward loads the fore
+  # feet by about 1.9 N per N), nothing else changed. The paper: the D-walk "when the center of the body
+  # oscillation inclined further forwards", R/L-canters when it leans backward, unusual canters forward.
+  # One push per speed, picked from the lean studies (studies/push_slow.yaml, push_canter.yaml,
+  # push_top.yaml give every push); reported apart (lean.md), never in the model's tables. With
+  # k2 = 0 the same leans must trot (the mechanism's control).
+  - zip:
+      speed: [0.35, 1.55, 2.7]
+      perturbation.push: [4.0, -1.0, 1.0]
+    grid:
+      feedback.k2: [0.0, 0.07]
+      seed: [0, 1, 2, 3, 4, 5]
   # the paper's ramps at +-0.14 m/s^2 (10 s held at the start speed, ~10 s at the end)
   - set: {duration: 39}
     grid:

@@ -1,6 +1,7 @@
 """One episode: sense -> control -> actuate -> step -> record, until done, fallen or diverged."""
 from __future__ import annotations
 
+import hashlib
 import math
 import time
 from dataclasses import dataclass, field
@@ -13,6 +14,9 @@ from gaitsim.body import Body
 from gaitsim.config import EpisodeConfig, SpeedRamp
 from gaitsim.controller import control_params, control_step, initial_controller_state
 from gaitsim.record import TraceBuffer, write_episode
+
+
+URDF_TEXT_LIMIT = 48_000  # bytes: an HDF5 attribute in the default (compact) layout holds at most 64 KiB
 
 
 @dataclass
@@ -35,7 +39,18 @@ class EpisodeResult:
             "config": self.config.to_yaml(), "seed": self.config.seed, "status": self.status,
             "end_time": self.end_time, "reason": self.reason, "name": self.config.name,
             "physics": self.physics, "versions": versions(), "wall_time": self.wall_time,
+            **self.model_attrs(),
         }
+
+    def model_attrs(self) -> dict:
+        """The body the episode ran: its URDF's file name, SHA-256 and text, so a file can be rerun
+        (and told apart) after the shipped body changes; ``config`` names it only as ``model.urdf: null``."""
+        path = self.config.urdf_path()
+        data = path.read_bytes()
+        out = {"urdf": path.name, "urdf_sha256": hashlib.sha256(data).hexdigest()}
+        if len(data) <= URDF_TEXT_LIMIT:
+            out["urdf_text"] = data.decode(errors="replace")
+        return out
 
     def save(self, path: str | Path) -> Path:
         return write_episode(path, self.traces, self.attrs())
@@ -45,7 +60,9 @@ def versions() -> dict:
     import h5py
     from gaitsim._quiet import pybullet as pb
     from importlib.metadata import version
-    return {"gaitsim": gaitsim.__version__, "pybullet": version("pybullet"), "pybullet_api": pb.getAPIVersion(),
+    from gaitsim.provenance import git_commit, source_digest
+    return {"gaitsim": gaitsim.__version__, "source_sha256": source_digest(), "git_commit": git_commit(),
+            "pybullet": version("pybullet"), "pybullet_api": pb.getAPIVersion(),
             "numpy": np.__version__, "h5py": h5py.__version__}
 
 

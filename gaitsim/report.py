@@ -17,13 +17,13 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, episode_footfalls, footfall_gait
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
-from gaitsim.analysis.summary import _analysis_config, established_gaits, gait_timeline, summarize, timeline_runs
+from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
+                                     timeline_runs)
 from gaitsim.analysis.table import rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
@@ -39,20 +39,6 @@ def _episode_files(out: Path) -> list[Path]:
     return [f for f in files if f.exists()]
 
 
-def _params(attrs: dict) -> dict:
-    cfg = yaml.safe_load(attrs["config"])
-    speed = cfg["speed"]
-    ramp = isinstance(speed, dict)
-    return {"k2": float(cfg["feedback"]["k2"]), "ramp": ramp,
-            "ramp_kind": ("accel" if speed["end"] > speed["start"] else "decel") if ramp else "",
-            "ramp_accel": float(speed["accel"]) if ramp else float("nan"),
-            "ramp_start": float(speed["start"]) if ramp else float("nan"),
-            "ramp_end": float(speed["end"]) if ramp else float("nan"),
-            "speed_param": float("nan") if ramp else float(speed),
-            "seed": int(cfg["seed"]), "initial_pitch": float(cfg["initial"]["pitch"]),
-            "push": float((cfg.get("perturbation") or {}).get("push", 0.0))}
-
-
 def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
     """(episode table, ramp records, per-stride table of constant-speed k2>0 episodes)."""
     rows, ramps, stride_rows = [], [], []
@@ -61,7 +47,7 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
             traces, attrs = read_episode(f)
         except EpisodeFileError:
             continue
-        p = _params(attrs)
+        p = episode_params(attrs)
         a = _analysis_config(attrs)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -139,7 +125,7 @@ TILT_THRESHOLDS = (0.0025, 0.005, 0.01, 0.02)  # rad: the level band's half-widt
 
 
 def threshold_sensitivity(st: pd.DataFrame, fb: pd.DataFrame, thresholds=TILT_THRESHOLDS) -> str:
-    """How the rule's agreement depends on the tilt level threshold (a reading aid, not a re-tuning).
+    """How the rule's agreement depends on the tilt threshold (a reading aid, not a re-tuning).
 
     Strides: every stride of a constant-speed k2 > 0 episode, re-labelled from its late-stance
     pitch. Episodes: the steady ones of ``fb``, tilt = most common over the strides that carry the
@@ -147,7 +133,7 @@ def threshold_sensitivity(st: pd.DataFrame, fb: pd.DataFrame, thresholds=TILT_TH
     if st.empty or fb.empty:
         return "(no strides)\n"
     steady = set(fb[fb.steady.astype(bool)].file)
-    lines = ["| level threshold [rad] | steady episodes agreeing | strides agreeing |", "|---|---|---|"]
+    lines = ["| tilt threshold [rad] | steady episodes agreeing | strides agreeing |", "|---|---|---|"]
     for th in thresholds:
         t1 = [tilt_state(v, th) for v in st.pitch_pair1]
         t2 = [tilt_state(v, th) for v in st.pitch_pair2]
@@ -183,6 +169,32 @@ def _diagonality(e: pd.DataFrame) -> str:
     if "diagonality_left" not in e:
         return "-"
     return f"{_fmt(e.diagonality_left.median())} / {_fmt(e.diagonality_right.median())}"
+
+
+def lean_section(lean: pd.DataFrame) -> str:
+    """Markdown for the constant-speed episodes run with a steady push (``perturbation.push``, N,
+    + forward: loads the fore feet): per target speed, push and k2 the gaits seen, the body's mean
+    pitch and the measured speed, and the 3x3 table of those with k2 > 0. '' if there are none."""
+    if lean.empty:
+        return ""
+    ok = lean[lean.status == "ok"]
+    lines = ["Mean pitch positive nose-down. '~': not steady. 'in own cell': steady episodes whose measured "
+             "tilts are the cell of their gait (the rule's prediction).", "",
+             "| target speed [m/s] | push [N] | k2 [1/N] | episodes | gaits | in own cell | mean pitch [deg] "
+             "| measured speed [m/s] |", "|---|---|---|---|---|---|---|---|"]
+    for (v, f, k2), e in lean.groupby(["speed_param", "push", "k2"]):
+        fine = e[e.status == "ok"]
+        names = fine.gait.where(fine.steady.astype(bool), "~" + fine.gait.astype(str))
+        gaits = ", ".join(f"{g} x{n}" for g, n in names.value_counts().items())
+        if len(fine) < len(e):
+            gaits += f", {len(e) - len(fine)} not ok"
+        steady = fine[fine.steady.astype(bool)]
+        own = sum(GAIT_TABLE.get((a, b)) == g for a, b, g in zip(steady.tilt_pair1, steady.tilt_pair2, steady.gait))
+        lines.append(f"| {v:g} | {f:+g} | {k2:g} | {len(e)} | {gaits} | {own}/{len(steady)} "
+                     f"| {_fmt(np.degrees(fine.pitch_mean.mean()))} | {_fmt(fine.speed.min())}-{_fmt(fine.speed.max())} |")
+    fb = ok[ok.k2 > 0]
+    table = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
+    return "\n".join(lines) + "\n\n### The 3x3 table of the leaned episodes (k2 > 0)\n\n" + table
 
 
 def gait_stats(df: pd.DataFrame) -> str:
@@ -257,7 +269,8 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
         text = ("**" + " -> ".join(f"{g} ({a:.2f})" for g, a in established) + "** (gaits held >= 5 strides, "
                 "target speed where each set in); stride by stride: " + text) if seq else "no complete stride"
         ended = f" **{_ended(r)}**;" if _ended(r) else ""
-        lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} at {r['ramp_accel']:g} m/s^2 (seed {r['seed']}, "
+        push = f", push {r['push']:+g} N" if r.get("push") else ""
+        lines.append(f"- k2 = {r['k2']:g}, {r['ramp_kind']} at {r['ramp_accel']:g} m/s^2 (seed {r['seed']}{push}, "
                      f"`{r['file']}`):{ended} {text}")
     return "\n".join(lines) + "\n"
 
@@ -265,14 +278,16 @@ def ramp_sequences(ramps: list[dict], min_strides: int = 3) -> str:
 def ramp_figure_name(r: dict) -> str:
     """fig_ramp_k2-0p07_accel (paper's 0.14 m/s^2, seed 0), else with _a<accel>_s<seed> appended,
     and _<start>-<end> too for a ramp other than the main job's 0.23 <-> 2.7 m/s (so that ramps of
-    one seed and rate from different speeds do not share a figure)."""
+    one seed and rate from different speeds do not share a figure), and _push<N> for a pushed one."""
     name = f"fig_ramp_k2-{r['k2']:g}_{r['ramp_kind']}"
     if not (abs(r["ramp_accel"] - 0.14) < 1e-9 and r["seed"] == 0):
         name += f"_a{r['ramp_accel']:g}_s{r['seed']}"
     start, end = r.get("ramp_start", 0.23), r.get("ramp_end", 2.7)
     if {round(start, 6), round(end, 6)} != {0.23, 2.7}:
         name += f"_{start:g}-{end:g}"
-    return name.replace(".", "p")
+    if r.get("push"):  # pushed ramps of one seed and rate (studies/push_walk.yaml) do not share a figure
+        name += f"_push{r['push']:+g}"
+    return name.replace(".", "p").replace("+", "")
 
 
 def _example_window(traces: dict, attrs: dict, gait: str, n_strides: int = 4):
@@ -304,6 +319,12 @@ def build_report(name: str, out: str | Path) -> Path:
     if df.empty:
         raise ValueError(f"{out}: no readable episode files")
     df.to_csv(out / "summary.csv", index=False)
+    first_file = df.file.iloc[0]
+    # Lean probes (a steady push, perturbation.push != 0) test the paper's lean statements; they are
+    # reported on their own (lean.md) and kept out of every table and figure of the unperturbed model.
+    pushed = df.push.fillna(0.0) != 0
+    lean, df = df[pushed & ~df.ramp], df[~pushed | df.ramp]
+    st = st[st.file.isin(set(df.file))] if not st.empty else st
     const = df[~df.ramp & (df.status == "ok")]
     fb = const[const.k2 > 0]
     base = const[const.k2 == 0]
@@ -326,6 +347,8 @@ def build_report(name: str, out: str | Path) -> Path:
     for r in ramps:
         traces, _ = read_episode(out / r["file"])
         title = f"k2 = {r['k2']:g}, {r['ramp_kind']}eration ramp at {r['ramp_accel']:g} m/s^2, seed {r['seed']}"
+        if r.get("push"):
+            title += f", push {r['push']:+g} N"
         if _ended(r):
             title += f" ({_ended(r)})"
         made += figures.ramp_figure(traces, r["timeline"], title, out / ramp_figure_name(r))
@@ -337,7 +360,7 @@ def build_report(name: str, out: str | Path) -> Path:
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
                                        "\n## Strides\n\n" + table_st +
                                        "\n## Which window of the stance explains the lag\n\n" + sens +
-                                       "\n## The level threshold (sensitivity; the tables above use the "
+                                       "\n## The tilt threshold (sensitivity; the tables above use the "
                                        "configured one)\n\n" + thr)
     stats = gait_stats(df)
     fb_strides = st[st.k2 > 0] if not st.empty else st
@@ -357,7 +380,10 @@ def build_report(name: str, out: str | Path) -> Path:
     (out / "ramps.md").write_text(seq)
     k0 = Counter(base.gait)
     ok, n = rule_share(fb)
-    a = _analysis_config(read_episode(out / df.file.iloc[0])[1])
+    a = _analysis_config(read_episode(out / first_file)[1])
+    lean_md = lean_section(lean)
+    if lean_md:
+        (out / "lean.md").write_text("# Lean probes (perturbation.push)\n\n" + lean_md)
     report = [f"# gaitsim paper reproduction: {out}", "",
               f"{len(df)} episodes ({len(const)} constant-speed ok, {len(ramps)} ramps); "
               f"status counts: {dict(Counter(df.status))}.", "",
@@ -368,10 +394,12 @@ def build_report(name: str, out: str | Path) -> Path:
               "## Ramps (gait by stride; runs shorter than 3 strides shown as 'mixed')", "", seq,
               "## The 3x3 table", "", table_ep, "### By stride", "", table_st,
               "### Which part of the pair's stance explains the lag (sign agreement)", "", sens,
-              "### The rule's agreement against the tilt level threshold", "", thr,
+              "### The rule's agreement against the tilt threshold", "", thr,
               f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "
               f"{a.late_stance:.0%} of each pair's stance, level if |pitch| < {a.tilt_threshold} rad "
               f"(see docs/analysis.md).", "",
+              ] + (["## Lean probes (a steady push on the torso; not in the tables above)", "", lean_md]
+                   if lean_md else []) + [
               "## Figures", ""] + [f"![{p.stem}]({p.name})" for p in made if p.suffix == ".png"]
     (out / "report.md").write_text("\n".join(report) + "\n")
     return out / "report.md"
@@ -392,7 +420,7 @@ def build_gait_map(out: str | Path) -> Path:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             s = summarize(traces, attrs)
-        rows.append({"file": f.name, **_params(attrs), **{k: v for k, v in s.items() if k != "seed"}})
+        rows.append({"file": f.name, **episode_params(attrs), **{k: v for k, v in s.items() if k != "seed"}})
     df = pd.DataFrame(rows)
     df.to_csv(out / "summary.csv", index=False)
     made = figures.gait_map(df[~df.ramp], out / "fig_gait_map")

@@ -44,6 +44,7 @@ import yaml
 
 from gaitsim.config import (ConfigError, EpisodeConfig, _line_of, load_config, parse_override, read_yaml,
                             suggest)
+from gaitsim.provenance import source_digest
 
 SWEEP_KEYS = ("base", "sweep", "report")
 BLOCK_KEYS = ("grid", "zip", "set")
@@ -462,6 +463,26 @@ def episode_file_status(path: str | Path) -> Optional[str]:
         return None
 
 
+def episode_file_source(path: str | Path) -> Optional[str]:
+    """The ``source_sha256`` (gaitsim/provenance.py) of the code that wrote an episode file; None if
+    the file does not say (written before files carried it) or cannot be read."""
+    import h5py
+    try:
+        with h5py.File(path, "r") as f:
+            v = f.attrs.get("versions")
+        return json.loads(v.decode() if isinstance(v, bytes) else v).get("source_sha256")
+    except (OSError, KeyError, ValueError, TypeError, AttributeError):
+        return None
+
+
+def _finished(path: Path) -> tuple[Optional[str], bool]:
+    """(status of the file or None, whether it is finished by the current code). A finished file
+    made by other code (another ``source_sha256``, or none recorded) is stale: its traces may not be
+    what this code gives, so a sweep runs it again rather than mixing it into the results."""
+    st = episode_file_status(path) if path.exists() else None
+    return st, st in DONE and episode_file_source(path) == source_digest()
+
+
 def _atomic_write_text(path: Path, text: str) -> None:
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
@@ -543,9 +564,10 @@ def plan_sweep(sweep: Sweep | str | Path, out: str | Path | None = None, overrid
     out = Path(out) if out is not None else sweep.default_out()
     items = []
     for ep in sweep.episodes:
-        st = episode_file_status(out / ep.file) if (out / ep.file).exists() else None
-        done = st in DONE and not force
-        items.append(PlanItem(ep, "done" if done else "todo", st))
+        st, current = _finished(out / ep.file)
+        done = current and not force
+        items.append(PlanItem(ep, "done" if done else "todo", f"{st}, by other code" if st in DONE and not current
+                              else st))
     return sweep, out, items
 
 
@@ -983,15 +1005,20 @@ def _run_sweep(sweep: Sweep, out, workers, force, executor, client, progress, lo
 
         rows: dict[str, dict] = {}
         todo: list[Episode] = []
+        stale = 0
         for ep in sweep.episodes:
             fpath = out / ep.file
-            st = episode_file_status(fpath) if fpath.exists() else None
+            st, current = _finished(fpath)
             if st is not None:
                 rows[ep.hash] = _row_from_file(ep, swept, fpath, old_rows.get(ep.hash), reserved)
             else:
                 rows[ep.hash] = _row(ep, swept, "pending", "", "", {}, {})
-            if st not in DONE or force:
+            if not current or force:
                 todo.append(ep)
+                stale += st in DONE and not current and not force
+        if stale:
+            log(f"{out}: {stale} finished episode file(s) were made by other gaitsim code (source_sha256 "
+                "differs or is missing): running them again")
         skipped = len(sweep.episodes) - len(todo)
         n_workers = 1 if executor == "serial" else min(workers or _default_workers(), max(1, len(todo)))
         write_manifest(_frame(rows), out)
@@ -1088,7 +1115,7 @@ def classify_sweep(out: str | Path, warmup: float | None = None):
     lists files that could not be read. ``warmup`` overrides the analysis warm-up, s.
     """
     import pandas as pd
-    from gaitsim.analysis.summary import _analysis_config, summarize
+    from gaitsim.analysis.summary import _analysis_config, episode_params, summarize
     from gaitsim.record import EpisodeFileError, read_episode
 
     out = Path(out)
@@ -1119,6 +1146,9 @@ def classify_sweep(out: str | Path, warmup: float | None = None):
             rows.append(row)
             continue
         row.update(status=summary.get("status"), file=file)
+        p = episode_params(attrs)  # what the 3x3 table needs to pick its episodes (table.rule_population)
+        for k in ("k2", "ramp"):
+            row.setdefault(k, p[k])
         for k, v in summary.items():
             if k in ("name", "status", "file") or (k == "seed" and k in swept):
                 continue

@@ -78,6 +78,21 @@ def test_tilt_table_counts_and_rule_share():
     assert len(GAIT_TABLE) == 9 and len(set(GAIT_TABLE.values())) == 9
 
 
+def test_tilt_table_leaves_out_k2_0_ramps_and_failed_episodes():
+    """The rule is about constant-speed episodes with load feedback: a k2 = 0 trot, a ramp or a
+    fallen episode in the same folder must not enter the table or its share."""
+    import pandas as pd
+    rows = [{"gait": "LS-walk", "steady": True, "tilt_pair1": "up", "tilt_pair2": "up", "k2": 0.07,
+             "ramp": False, "status": "ok"}]
+    for change in ({"k2": 0.0}, {"ramp": True}, {"status": "fell"}):
+        rows.append({**rows[0], "gait": "trot", **change})
+    df = pd.DataFrame(rows)
+    assert rule_share(df) == (1, 1)
+    md = tilt_table_markdown(df)
+    assert "LS-walk x1 (rule: LS-walk)" in md and "trot" not in md.split("(rule: LS-walk)")[0].split("|")[-1]
+    assert "k2 > 0" in md
+
+
 def _traces_with_pitch(phases, pitch_of_time, duty=0.6, period=0.6, seconds=12.0, dt=0.002):
     t, sw = synthetic_swing(phases, period=period, duty=duty, seconds=seconds, dt=dt)
     return {"time": t, "legs/swing": sw, "body/pitch": pitch_of_time(t),

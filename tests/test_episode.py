@@ -40,6 +40,21 @@ def test_smoke_file_has_documented_layout(smoke_file):
         assert "nose-down" in f["body/pitch"].attrs["description"]
 
 
+def test_a_file_names_the_code_and_the_body_that_made_it(smoke_file):
+    """versions carries the digest of the trace-making modules; the URDF travels by name, digest and text."""
+    import hashlib
+    import json
+    from gaitsim.model import bundled_urdf
+    from gaitsim.provenance import source_digest
+    with h5py.File(smoke_file) as f:
+        versions = json.loads(f.attrs["versions"])
+        assert versions["source_sha256"] == source_digest() and len(source_digest()) == 64
+        data = bundled_urdf().read_bytes()
+        assert f.attrs["urdf"] == "quadruped.urdf"
+        assert f.attrs["urdf_sha256"] == hashlib.sha256(data).hexdigest()
+        assert f.attrs["urdf_text"] == data.decode()
+
+
 def test_same_seed_same_traces_different_seed_differs():
     cfg = load_config(ROOT / "configs" / "smoke.yaml", ["duration=1"])
     a, b = run_episode(cfg), run_episode(cfg)

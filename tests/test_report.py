@@ -83,6 +83,24 @@ def test_ramp_figures_of_one_seed_and_rate_from_different_speeds_do_not_collide(
     assert ramp_figure_name({**base, "ramp_start": 2.7, "ramp_end": 0.23}) == "fig_ramp_k2-0p07_decel"
     names = {ramp_figure_name({**base, "ramp_start": v, "ramp_end": 0.23}) for v in (1.08, 1.48, 2.7)}
     assert len(names) == 3, names
+    pushed = {ramp_figure_name({**base, "ramp_start": 2.7, "ramp_end": 0.23, "push": f}) for f in (0.0, 1.0, -1.0)}
+    assert len(pushed) == 3, pushed
+
+
+def test_leaned_episodes_are_reported_apart_from_the_model(tmp_path):
+    """A pushed episode is a probe of the lean, not the model: it goes to lean.md and stays out of
+    the 3x3 table, the gait statistics and the figures of the unperturbed episodes."""
+    out, summary = paper_report(tmp_path, 4, """
+  - grid: {speed: [0.35], feedback.k2: [0.0, 0.07], perturbation.push: [0.0, 4.0]}
+""")
+    assert len(summary) == 4 and set(summary.push) == {0.0, 4.0}
+    lean = (out / "lean.md").read_text()
+    assert "| 0.35 | +4 | 0 | 1 |" in lean and "| 0.35 | +4 | 0.07 | 1 |" in lean
+    assert "The 3x3 table of the leaned episodes" in lean
+    n_unpushed_fb = int(((summary.push == 0) & (summary.k2 > 0) & summary.steady).sum())
+    share = (out / "tilt_table.md").read_text().split("predicts from the measured tilts: ")[1].split(" ")[0]
+    assert share.endswith(f"/{n_unpushed_fb}"), share
+    assert "Lean probes" in (out / "report.md").read_text()
 
 
 def test_gait_example_is_the_purest_then_most_typical_episode():

@@ -1,4 +1,5 @@
 """The sweep runner: expansion, resolving, resume, failures, signals, dask, classify of a folder."""
+import json
 import os
 import signal
 import subprocess
@@ -174,6 +175,27 @@ def test_run_skip_finished_rerun_missing_and_force(tmp_path):
     forced = run_sweep(path, out=out, workers=2, force=True, progress=False)
     assert forced.attrs["sweep"]["ran"] == 4
     assert_folder_consistent(out, 4)
+
+
+def test_a_file_made_by_other_code_is_run_again(tmp_path):
+    """Resuming must not mix in traces of other code: a finished file whose source digest differs
+    (or is missing, as in files written before it was recorded) is stale and runs again."""
+    import h5py
+    path = sweep_file(tmp_path, "sweep:\n  grid: {seed: [0, 1]}\n")
+    out = tmp_path / "out"
+    df = run_sweep(path, out=out, workers=1, progress=False)
+    with h5py.File(out / df.file[0], "r+") as f:
+        v = json.loads(f.attrs["versions"])
+        f.attrs["versions"] = json.dumps({**v, "source_sha256": "0" * 64})
+    _, _, plan = plan_sweep(load_sweep(path), out)
+    assert [i.state for i in plan] == ["todo", "done"] and "other code" in plan[0].file_status
+    notes = []
+    again = run_sweep(path, out=out, workers=1, progress=False, log=notes.append)
+    assert again.attrs["sweep"]["ran"] == 1 and again.attrs["sweep"]["skipped"] == 1
+    assert any("1 finished episode file(s) were made by other gaitsim code" in n for n in notes)
+    with h5py.File(out / df.file[0]) as f:
+        assert json.loads(f.attrs["versions"])["source_sha256"] != "0" * 64
+    assert_folder_consistent(out, 2)
 
 
 def test_failed_episodes_are_recorded_and_the_sweep_goes_on(tmp_path, monkeypatch):

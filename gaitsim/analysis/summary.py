@@ -22,6 +22,22 @@ def _analysis_config(attrs: dict) -> AnalysisConfig:
         return AnalysisConfig()
 
 
+def episode_params(attrs: dict) -> dict:
+    """The setting an episode file was run at, from its stored config: k2, whether it is a ramp
+    (and which), the constant-speed target, seed, initial pitch and push."""
+    cfg = yaml.safe_load(attrs["config"])
+    speed = cfg["speed"]
+    ramp = isinstance(speed, dict)
+    return {"k2": float(cfg["feedback"]["k2"]), "ramp": ramp,
+            "ramp_kind": ("accel" if speed["end"] > speed["start"] else "decel") if ramp else "",
+            "ramp_accel": float(speed["accel"]) if ramp else float("nan"),
+            "ramp_start": float(speed["start"]) if ramp else float("nan"),
+            "ramp_end": float(speed["end"]) if ramp else float("nan"),
+            "speed_param": float("nan") if ramp else float(speed),
+            "seed": int(cfg["seed"]), "initial_pitch": float(cfg["initial"]["pitch"]),
+            "push": float((cfg.get("perturbation") or {}).get("push", 0.0))}
+
+
 def stride_harmonics(time: np.ndarray, pitch: np.ndarray, strides_: list) -> np.ndarray:
     """Per stride (rows; strides with fewer than 8 samples left out): the complex once- and
     twice-per-stride parts of the pitch, phase 0 at the stride's start (its LF swing onset).
@@ -166,6 +182,8 @@ def classify_file(path: str | Path, analysis: AnalysisConfig | None = None) -> d
     """Read one episode file and summarize it (raises EpisodeFileError for a bad file)."""
     traces, attrs = read_episode(path)
     row = summarize(traces, attrs, analysis)
+    p = episode_params(attrs)
+    row.update(k2=p["k2"], ramp=p["ramp"])  # which episodes the 3x3 table may hold (table.rule_population)
     row["file"] = str(path)
     return row
 

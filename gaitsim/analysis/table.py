@@ -21,11 +21,31 @@ def rule_share(df: pd.DataFrame) -> tuple[int, int]:
     return int((d.gait.to_numpy() == pd.Series(pred, dtype=object).to_numpy()).sum()), len(d)
 
 
+POPULATION = "steady constant-speed episodes with k2 > 0"
+
+
+def rule_population(df: pd.DataFrame) -> pd.DataFrame:
+    """The episodes the rule is about: finished (status ok), at constant speed, with load feedback.
+
+    A k2 = 0 trot cannot split a pair whatever its tilt, and a ramp has no one gait, so neither
+    belongs in the table; the columns ``status``, ``ramp`` and ``k2`` are used where present
+    (``classify_file`` and ``classify_sweep`` rows carry them)."""
+    keep = pd.Series(True, index=df.index)
+    if "status" in df.columns:
+        keep &= df.status == "ok"
+    if "ramp" in df.columns:
+        keep &= ~df.ramp.map(lambda v: v is True or str(v) == "True")
+    if "k2" in df.columns:
+        keep &= pd.to_numeric(df.k2, errors="coerce") > 0
+    return df[keep]
+
+
 def _steady(df: pd.DataFrame) -> pd.DataFrame:
     need = {"steady", "tilt_pair1", "tilt_pair2", "gait"}
     if not need <= set(df.columns):
         return df.iloc[0:0]
-    return df[df.steady.astype(bool)]
+    d = rule_population(df)
+    return d[d.steady.astype(bool)]
 
 
 def tilt_table(df: pd.DataFrame) -> pd.DataFrame:
@@ -51,5 +71,6 @@ def tilt_table_markdown(df: pd.DataFrame) -> str:
     for idx, r in t.iterrows():
         lines.append(f"| {idx} | " + " | ".join(r.values) + " |")
     share = f"{ok}/{n} ({100 * ok / n:.0f}%)" if n else "0/0"
-    lines += ["", f"Steady episodes whose gait is the one the rule predicts from the measured tilts: {share}.", ""]
+    lines += ["", f"Of the {POPULATION}, those whose gait is the one the rule predicts from the measured tilts: "
+                  f"{share}.", ""]
     return "\n".join(lines)
