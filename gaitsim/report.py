@@ -24,7 +24,7 @@ from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
                                      timeline_runs)
-from gaitsim.analysis.table import rule_share, tilt_table_markdown
+from gaitsim.analysis.table import cells_with_their_gait, rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
 
@@ -171,6 +171,18 @@ def _diagonality(e: pd.DataFrame) -> str:
     return f"{_fmt(e.diagonality_left.median())} / {_fmt(e.diagonality_right.median())}"
 
 
+def nine_cells_line(fb: pd.DataFrame, lean: pd.DataFrame) -> str:
+    """How many of the nine cells show their predicted gait, without and with the lean probes."""
+    def names(cells):
+        return ", ".join(GAIT_TABLE[c] for c in sorted(cells, key=list(GAIT_TABLE).index)) or "none"
+    plain = cells_with_their_gait(fb)
+    line = f"The gait the rule predicts is observed in {len(plain)} of the 9 cells without a push ({names(plain)})"
+    if not lean.empty:
+        extra = cells_with_their_gait(lean[lean.status == "ok"]) - plain
+        line += (f"; the lean probes add {len(extra)} ({names(extra)}): {len(plain | extra)} of 9 in all")
+    return line + ".\n"
+
+
 def lean_section(lean: pd.DataFrame) -> str:
     """Markdown for the constant-speed episodes run with a steady push (``perturbation.push``, N,
     + forward: loads the fore feet): per target speed, push and k2 the gaits seen, the body's mean
@@ -190,7 +202,8 @@ def lean_section(lean: pd.DataFrame) -> str:
             gaits += f", {len(e) - len(fine)} not ok"
         steady = fine[fine.steady.astype(bool)]
         own = sum(GAIT_TABLE.get((a, b)) == g for a, b, g in zip(steady.tilt_pair1, steady.tilt_pair2, steady.gait))
-        lines.append(f"| {v:g} | {f:+g} | {k2:g} | {len(e)} | {gaits} | {own}/{len(steady)} "
+        own = f"{own}/{len(steady)}" if k2 > 0 else "- (no feedback)"
+        lines.append(f"| {v:g} | {f:+g} | {k2:g} | {len(e)} | {gaits} | {own} "
                      f"| {_fmt(np.degrees(fine.pitch_mean.mean()))} | {_fmt(fine.speed.min())}-{_fmt(fine.speed.max())} |")
     fb = ok[ok.k2 > 0]
     table = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
@@ -358,6 +371,7 @@ def build_report(name: str, out: str | Path) -> Path:
     thr = threshold_sensitivity(st[st.k2 > 0], fb) if not st.empty else "(no strides)\n"
     (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
+                                       nine_cells_line(fb, lean) +
                                        "\n## Strides\n\n" + table_st +
                                        "\n## Which window of the stance explains the lag\n\n" + sens +
                                        "\n## The tilt threshold (sensitivity; the tables above use the "
@@ -392,7 +406,7 @@ def build_report(name: str, out: str | Path) -> Path:
               f"steady: {int(base.steady.astype(bool).sum())}.", "",
               "## With load feedback: steady gaits per class", "", stats,
               "## Ramps (gait by stride; runs shorter than 3 strides shown as 'mixed')", "", seq,
-              "## The 3x3 table", "", table_ep, "### By stride", "", table_st,
+              "## The 3x3 table", "", table_ep, nine_cells_line(fb, lean), "### By stride", "", table_st,
               "### Which part of the pair's stance explains the lag (sign agreement)", "", sens,
               "### The rule's agreement against the tilt threshold", "", thr,
               f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "

@@ -5,7 +5,7 @@ import pytest
 from gaitsim.analysis import GAIT_TABLE, strides
 from gaitsim.analysis.events import rising_edges
 from gaitsim.analysis.gaits import episode_gait, follows
-from gaitsim.analysis.table import rule_share, tilt_table_markdown
+from gaitsim.analysis.table import cells_with_their_gait, rule_share, tilt_table_markdown
 
 # swing-onset phase of (LF, RF, LH, RH) for each gait, lags of 0.2 where a pair splits
 Q = 0.2
@@ -91,6 +91,7 @@ def test_tilt_table_leaves_out_k2_0_ramps_and_failed_episodes():
     md = tilt_table_markdown(df)
     assert "LS-walk x1 (rule: LS-walk)" in md and "trot" not in md.split("(rule: LS-walk)")[0].split("|")[-1]
     assert "k2 > 0" in md
+    assert cells_with_their_gait(df) == {("up", "up")}
 
 
 def _traces_with_pitch(phases, pitch_of_time, duty=0.6, period=0.6, seconds=12.0, dt=0.002):

@@ -157,3 +157,33 @@ def test_paper_rate_deceleration_ends_in_the_diagonal_sequence_walk(seed):
                                         f"seed={seed}"]))
     assert r.status == "ok", r.reason
     assert final_walk(gait_timeline(r.traces, r.attrs())) == "DS-walk"
+
+
+@pytest.mark.slow
+def test_a_forward_lean_walks_diagonally_tilted_down_and_only_with_load_feedback():
+    """The paper's D-walk "when the center of the body oscillation inclined further forwards": a 4 N forward
+    push at 0.35 m/s gives a DS-walk whose body is tilted down over both pairs' stance (its own 3x3 cell; the
+    unperturbed DS-walks are nose-up), and the same push without load feedback still trots."""
+    from gaitsim.analysis.gaits import GAIT_TABLE
+    for s in (0, 1):
+        r = gait("speed=0.35", "perturbation.push=4", "feedback.k2=0.07", f"seed={s}", "duration=20")
+        assert r["gait"] == "DS-walk" and r["steady"] and r["lag1"] < -0.1, (r["gait"], r["lag1"])
+        assert GAIT_TABLE[(r["tilt_pair1"], r["tilt_pair2"])] == "DS-walk", (r["tilt_pair1"], r["tilt_pair2"])
+        assert r["load_diff_pair1"] > 0 and r["load_diff_pair2"] > 0   # the fore leg the more loaded one
+    r = gait("speed=0.35", "perturbation.push=4", "feedback.k2=0", "seed=0", "duration=20")
+    assert r["gait"] == "trot" and r["steady"]
+
+
+@pytest.mark.slow
+def test_a_backward_lean_puts_the_canters_in_their_own_cells():
+    """Unperturbed, the canters' in-phase pair sees the opposite tilt and they sit in the gallop cells; leaning
+    back by a 1 N push ("leaning backward (R/L-canters)"), they sit in the L-/R-canter cells of the 3x3 table."""
+    from gaitsim.analysis.gaits import GAIT_TABLE
+    rows = [gait("speed=1.55", "perturbation.push=-1", "feedback.k2=0.07", f"seed={s}", "duration=20") for s in (0, 1, 2)]
+    canters = [r for r in rows if r["steady"] and r["gait"] in ("L-canter", "R-canter")]
+    assert len(canters) >= 2, [r["gait"] for r in rows]
+    assert all(GAIT_TABLE[(r["tilt_pair1"], r["tilt_pair2"])] == r["gait"] for r in canters), \
+        [(r["gait"], r["tilt_pair1"], r["tilt_pair2"]) for r in canters]
+    plain = gait("speed=1.55", "feedback.k2=0.07", "seed=0", "duration=20")
+    assert plain["gait"] in ("L-canter", "R-canter") and plain["steady"], plain["gait"]
+    assert GAIT_TABLE[(plain["tilt_pair1"], plain["tilt_pair2"])] != plain["gait"]

@@ -48,6 +48,12 @@ def _steady(df: pd.DataFrame) -> pd.DataFrame:
     return d[d.steady.astype(bool)]
 
 
+def cells_with_their_gait(df: pd.DataFrame) -> set[tuple[str, str]]:
+    """The (1st, 2nd) tilt cells in which at least one steady episode shows the gait the rule predicts."""
+    d = _steady(df)
+    return {(a, b) for a, b, g in zip(d.tilt_pair1, d.tilt_pair2, d.gait) if GAIT_TABLE.get((a, b)) == g}
+
+
 def tilt_table(df: pd.DataFrame) -> pd.DataFrame:
     """3x3 DataFrame of 'observed (count); rule: predicted' strings."""
     d = _steady(df)
