@@ -162,13 +162,15 @@ def pitch_amplitude_vs_speed(df, path: Path) -> list[Path]:
     return save(fig, path)
 
 
-def gait_map(df, path: Path) -> list[Path]:
-    """Gait by colour over target speed x k2 (each cell split into its seeds; hatched = not steady)."""
+def gait_map(df, path: Path, rows: str = "k2", row_label: str = "k2 [1/N]", mark: str | None = None,
+             title: str = "Gait map") -> list[Path]:
+    """Gait by colour over target speed (columns) x ``rows`` (default k2), each cell split into its
+    seeds; hatched = not steady. ``mark``: a boolean column; a dot on the seeds where it holds."""
     speeds = sorted(df["speed_param"].unique())
-    k2s = sorted(df["k2"].unique())
+    levels = sorted(df[rows].unique())
     fig, ax = plt.subplots(figsize=(11, 4.8))
-    for (sp, k2), d in df.groupby(["speed_param", "k2"]):
-        i, j = speeds.index(sp), k2s.index(k2)
+    for (sp, lv), d in df.groupby(["speed_param", rows]):
+        i, j = speeds.index(sp), levels.index(lv)
         d = d.sort_values("seed")
         n = len(d)
         for k, (_, r) in enumerate(d.iterrows()):
@@ -177,15 +179,18 @@ def gait_map(df, path: Path) -> list[Path]:
                                        hatch=None if bool(r["steady"]) else "///", ec="white", lw=0.3))
             if r["status"] != "ok":
                 ax.text(i - 0.5 + (k + 0.5) / n, j, "x", ha="center", va="center", fontsize=6)
+            elif mark is not None and bool(r[mark]):
+                ax.plot(i - 0.5 + (k + 0.5) / n, j, "o", color="black", ms=2)
     ax.set_xlim(-0.5, len(speeds) - 0.5)
-    ax.set_ylim(-0.5, len(k2s) - 0.5)
+    ax.set_ylim(-0.5, len(levels) - 0.5)
     ax.set_xticks(range(len(speeds)), [f"{v:.2f}" for v in speeds], rotation=90, fontsize=7)
-    ax.set_yticks(range(len(k2s)), [f"{v:g}" for v in k2s])
+    ax.set_yticks(range(len(levels)), [f"{v:g}" for v in levels])
     ax.set_xlabel("target speed [m/s] (selects the speed parameters)")
-    ax.set_ylabel("k2 [1/N]")
+    ax.set_ylabel(row_label)
     seen = [g for g in list(GAITS) + ["none"] if g in set(df["gait"])]
     ax.legend([plt.Rectangle((0, 0), 1, 1, color=GAIT_COLOURS[g]) for g in seen], seen, ncol=len(seen),
               fontsize=7, loc="upper center", bbox_to_anchor=(0.5, 1.12), frameon=False)
-    ax.set_title("Gait map (hatched: not steady; x: fell or diverged)", fontsize=9, loc="left", y=1.1)
+    note = "; dot: in its own 3x3 cell" if mark is not None else ""
+    ax.set_title(f"{title} (hatched: not steady; x: fell or diverged{note})", fontsize=9, loc="left", y=1.1)
     fig.tight_layout()
     return save(fig, path)
