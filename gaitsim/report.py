@@ -24,7 +24,7 @@ from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
                                      timeline_runs)
-from gaitsim.analysis.table import cells_with_their_gait, rule_share, tilt_table_markdown
+from gaitsim.analysis.table import cells_with_their_gait, obeys_rule, rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
 
@@ -201,8 +201,7 @@ def lean_section(lean: pd.DataFrame) -> str:
         if len(fine) < len(e):
             gaits += f", {len(e) - len(fine)} not ok"
         steady = fine[fine.steady.astype(bool)]
-        own = sum(GAIT_TABLE.get((a, b)) == g for a, b, g in zip(steady.tilt_pair1, steady.tilt_pair2, steady.gait))
-        own = f"{own}/{len(steady)}" if k2 > 0 else "- (no feedback)"
+        own = f"{int(obeys_rule(steady).sum())}/{len(steady)}" if k2 > 0 else "- (no feedback)"
         lines.append(f"| {v:g} | {f:+g} | {k2:g} | {len(e)} | {gaits} | {own} "
                      f"| {_fmt(np.degrees(fine.pitch_mean.mean()))} | {_fmt(fine.speed.min())}-{_fmt(fine.speed.max())} |")
     fb = ok[ok.k2 > 0]

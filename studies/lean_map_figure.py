@@ -15,7 +15,7 @@ from pathlib import Path
 import pandas as pd
 
 from gaitsim import figures
-from gaitsim.analysis.gaits import GAIT_TABLE
+from gaitsim.analysis.table import obeys_rule
 
 
 def lean_frame(folders: list[Path]) -> pd.DataFrame:
@@ -23,8 +23,7 @@ def lean_frame(folders: list[Path]) -> pd.DataFrame:
     ``own_cell``: steady and its tilts are the cell the rule names for its gait."""
     d = pd.concat([pd.read_csv(Path(f) / "summary.csv") for f in folders], ignore_index=True)
     d = d[~d.ramp.astype(bool) & (d.k2 > 0)].drop_duplicates(["speed_param", "push", "seed"])
-    own = [bool(s) and GAIT_TABLE.get((a, b)) == g for s, a, b, g in zip(d.steady, d.tilt_pair1, d.tilt_pair2, d.gait)]
-    return d.assign(own_cell=own)
+    return d.assign(own_cell=d.steady.astype(bool) & obeys_rule(d))
 
 
 def main(argv=None) -> None:

@@ -11,14 +11,19 @@ import pandas as pd
 from gaitsim.analysis.gaits import GAIT_TABLE, STATES
 
 
+def obeys_rule(df: pd.DataFrame) -> pd.Series:
+    """Per row (steadiness not checked): its measured tilts are the cell whose predicted gait is its gait."""
+    return pd.Series([GAIT_TABLE.get((a, b)) == g for a, b, g in zip(df.tilt_pair1, df.tilt_pair2, df.gait)],
+                     index=df.index, dtype=bool)
+
+
 def rule_share(df: pd.DataFrame) -> tuple[int, int]:
     """(episodes obeying the rule, episodes with a measured tilt on both pairs), steady ones only."""
     d = _steady(df)
     if d.empty:
         return 0, 0
     d = d[d.tilt_pair1.isin(STATES) & d.tilt_pair2.isin(STATES)]
-    pred = [GAIT_TABLE[(a, b)] for a, b in zip(d.tilt_pair1, d.tilt_pair2)]
-    return int((d.gait.to_numpy() == pd.Series(pred, dtype=object).to_numpy()).sum()), len(d)
+    return int(obeys_rule(d).sum()), len(d)
 
 
 POPULATION = "steady constant-speed episodes with k2 > 0"
@@ -51,7 +56,8 @@ def _steady(df: pd.DataFrame) -> pd.DataFrame:
 def cells_with_their_gait(df: pd.DataFrame) -> set[tuple[str, str]]:
     """The (1st, 2nd) tilt cells in which at least one steady episode shows the gait the rule predicts."""
     d = _steady(df)
-    return {(a, b) for a, b, g in zip(d.tilt_pair1, d.tilt_pair2, d.gait) if GAIT_TABLE.get((a, b)) == g}
+    d = d[obeys_rule(d)]
+    return set(zip(d.tilt_pair1, d.tilt_pair2))
 
 
 def tilt_table(df: pd.DataFrame) -> pd.DataFrame:
