@@ -449,38 +449,37 @@ def _config_without_base(overrides: Sequence[str], here: Path) -> EpisodeConfig:
 # --------------------------------------------------------------------------------------------
 # Files: the episode check, the manifest, the lock
 
-def episode_file_status(path: str | Path) -> Optional[str]:
-    """The status attribute of a complete episode file, or None if missing or unreadable."""
+def _file_state(path: str | Path) -> tuple[Optional[str], Optional[str]]:
+    """(status, source_sha256) of a complete episode file, read in one open; (None, None) if missing,
+    unreadable or incomplete, and source None for a file written before files carried it."""
     import h5py
     from gaitsim.record import TRACES
     try:
         with h5py.File(path, "r") as f:
             if f.attrs.get("format") != "gaitsim-episode/1" or any(k not in f for k in TRACES):
-                return None
-            s = f.attrs.get("status")
-            return s.decode() if isinstance(s, bytes) else (str(s) if s is not None else None)
+                return None, None
+            s, v = f.attrs.get("status"), f.attrs.get("versions")
     except (OSError, KeyError, ValueError):
-        return None
-
-
-def episode_file_source(path: str | Path) -> Optional[str]:
-    """The ``source_sha256`` (gaitsim/provenance.py) of the code that wrote an episode file; None if
-    the file does not say (written before files carried it) or cannot be read."""
-    import h5py
+        return None, None
+    status = s.decode() if isinstance(s, bytes) else (str(s) if s is not None else None)
     try:
-        with h5py.File(path, "r") as f:
-            v = f.attrs.get("versions")
-        return json.loads(v.decode() if isinstance(v, bytes) else v).get("source_sha256")
-    except (OSError, KeyError, ValueError, TypeError, AttributeError):
-        return None
+        source = json.loads(v.decode() if isinstance(v, bytes) else v).get("source_sha256")
+    except (TypeError, ValueError, AttributeError):
+        source = None
+    return status, source
+
+
+def episode_file_status(path: str | Path) -> Optional[str]:
+    """The status attribute of a complete episode file, or None if missing or unreadable."""
+    return _file_state(path)[0]
 
 
 def _finished(path: Path) -> tuple[Optional[str], bool]:
     """(status of the file or None, whether it is finished by the current code). A finished file
     made by other code (another ``source_sha256``, or none recorded) is stale: its traces may not be
     what this code gives, so a sweep runs it again rather than mixing it into the results."""
-    st = episode_file_status(path) if path.exists() else None
-    return st, st in DONE and episode_file_source(path) == source_digest()
+    st, source = _file_state(path) if path.exists() else (None, None)
+    return st, st in DONE and source == source_digest()
 
 
 def _atomic_write_text(path: Path, text: str) -> None:
