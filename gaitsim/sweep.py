@@ -1146,7 +1146,7 @@ def classify_sweep(out: str | Path, warmup: float | None = None):
             continue
         row.update(status=summary.get("status"), file=file)
         p = episode_params(attrs)  # what the 3x3 table needs to pick its episodes (table.rule_population)
-        for k in ("k2", "ramp"):
+        for k in ("k2", "ramp", "push"):
             row.setdefault(k, p[k])
         for k, v in summary.items():
             if k in ("name", "status", "file") or (k == "seed" and k in swept):

@@ -90,8 +90,10 @@ def test_tilt_table_leaves_out_k2_0_ramps_and_failed_episodes():
     assert rule_share(df) == (1, 1)
     md = tilt_table_markdown(df)
     assert "LS-walk x1 (rule: LS-walk)" in md and "trot" not in md.split("(rule: LS-walk)")[0].split("|")[-1]
-    assert "k2 > 0" in md
+    assert "k2 > 0" in md and "push" not in md
     assert cells_with_their_gait(df) == {("up", "up")}
+    leaned = pd.concat([df.assign(push=0.0), df.iloc[:1].assign(push=-1.0)], ignore_index=True)
+    assert rule_share(leaned) == (2, 2) and "1 of them ran with a push" in tilt_table_markdown(leaned)
 
 
 def _traces_with_pitch(phases, pitch_of_time, duty=0.6, period=0.6, seconds=12.0, dt=0.002):

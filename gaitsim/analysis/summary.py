@@ -183,7 +183,7 @@ def classify_file(path: str | Path, analysis: AnalysisConfig | None = None) -> d
     traces, attrs = read_episode(path)
     row = summarize(traces, attrs, analysis)
     p = episode_params(attrs)
-    row.update(k2=p["k2"], ramp=p["ramp"])  # which episodes the 3x3 table may hold (table.rule_population)
+    row.update(k2=p["k2"], ramp=p["ramp"], push=p["push"])  # what the 3x3 table needs (table.rule_population)
     row["file"] = str(path)
     return row
 

@@ -83,6 +83,9 @@ def tilt_table_markdown(df: pd.DataFrame) -> str:
     for idx, r in t.iterrows():
         lines.append(f"| {idx} | " + " | ".join(r.values) + " |")
     share = f"{ok}/{n} ({100 * ok / n:.0f}%)" if n else "0/0"
+    d = _steady(df)
+    pushed = int((pd.to_numeric(d.push, errors="coerce").fillna(0) != 0).sum()) if "push" in d.columns else 0
     lines += ["", f"Of the {POPULATION}, those whose gait is the one the rule predicts from the measured tilts: "
-                  f"{share}.", ""]
+                  f"{share}." + (f" {pushed} of them ran with a push on the torso (perturbation.push)." if pushed else ""),
+              ""]
     return "\n".join(lines)
