@@ -1,7 +1,6 @@
 """One episode: sense -> control -> actuate -> step -> record, until done, fallen or diverged."""
 from __future__ import annotations
 
-import hashlib
 import math
 import time
 from dataclasses import dataclass, field
@@ -45,11 +44,11 @@ class EpisodeResult:
     def model_attrs(self) -> dict:
         """The body the episode ran: its URDF's file name, SHA-256 and text, so a file can be rerun
         (and told apart) after the shipped body changes; ``config`` names it only as ``model.urdf: null``."""
+        from gaitsim.provenance import file_digest
         path = self.config.urdf_path()
-        data = path.read_bytes()
-        out = {"urdf": path.name, "urdf_sha256": hashlib.sha256(data).hexdigest()}
-        if len(data) <= URDF_TEXT_LIMIT:
-            out["urdf_text"] = data.decode(errors="replace")
+        out = {"urdf": path.name, "urdf_sha256": file_digest(path)}
+        if path.stat().st_size <= URDF_TEXT_LIMIT:
+            out["urdf_text"] = path.read_text(errors="replace")
         return out
 
     def save(self, path: str | Path) -> Path:

@@ -6,6 +6,7 @@ whose code decides the traces (body, CPG, controller, config resolution, the epi
 URDF writer, the HDF5 writer). The analysis, report and sweep modules are left out on purpose: a
 change there changes how traces are read, not the traces, and must not make finished episodes
 stale. A sweep reruns a finished episode whose file has another digest (gaitsim/sweep.py).
+``file_digest`` names a model file by content (the episode's ``urdf_sha256``, the sweep's episode names).
 """
 from __future__ import annotations
 
@@ -26,6 +27,22 @@ def source_digest() -> str:
     for name in TRACE_MODULES:
         h.update(name.encode() + b"\0" + (PACKAGE / name).read_bytes() + b"\0")
     return h.hexdigest()
+
+
+_DIGESTS: dict[tuple, str] = {}
+
+
+def file_digest(path: Path) -> str:
+    """SHA-256 (hex) of a file's bytes, ``"missing"`` if it cannot be read; cached by path, mtime and size
+    (a sweep asks for its URDF's digest once per episode)."""
+    try:
+        st = path.stat()
+    except OSError:
+        return "missing"
+    key = (str(path), st.st_mtime_ns, st.st_size)
+    if key not in _DIGESTS:
+        _DIGESTS[key] = hashlib.sha256(path.read_bytes()).hexdigest()
+    return _DIGESTS[key]
 
 
 @functools.lru_cache(maxsize=1)

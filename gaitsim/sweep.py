@@ -44,7 +44,7 @@ import yaml
 
 from gaitsim.config import (ConfigError, EpisodeConfig, _line_of, load_config, parse_override, read_yaml,
                             suggest)
-from gaitsim.provenance import source_digest
+from gaitsim.provenance import file_digest, source_digest
 
 SWEEP_KEYS = ("base", "sweep", "report")
 BLOCK_KEYS = ("grid", "zip", "set")
@@ -256,22 +256,10 @@ def config_hash(cfg: EpisodeConfig) -> str:
     # another folder (or on another machine) has the same episode names.
     portable = cfg.model_copy(update={"model": cfg.model.model_copy(update={"urdf": urdf.name})})
     h = hashlib.sha256(portable.to_yaml().encode())
-    h.update(b"\n# urdf sha256: " + _file_digest(urdf).encode())
+    h.update(b"\n# urdf sha256: " + file_digest(urdf).encode())
     return h.hexdigest()[:12]
 
 
-_DIGESTS: dict[tuple, str] = {}
-
-
-def _file_digest(path: Path) -> str:
-    try:
-        st = path.stat()
-    except OSError:
-        return "missing"
-    key = (str(path), st.st_mtime_ns, st.st_size)
-    if key not in _DIGESTS:
-        _DIGESTS[key] = hashlib.sha256(path.read_bytes()).hexdigest()
-    return _DIGESTS[key]
 
 
 # --------------------------------------------------------------------------------------------
