@@ -260,8 +260,6 @@ def config_hash(cfg: EpisodeConfig) -> str:
     return h.hexdigest()[:12]
 
 
-
-
 # --------------------------------------------------------------------------------------------
 # Loading a sweep: every episode resolved (and validated) before anything runs
 
