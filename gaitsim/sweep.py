@@ -680,6 +680,31 @@ def _mp_context():
 
 
 @contextlib.contextmanager
+def _workers_import_like_us():
+    """Workers import gaitsim from where this process did, not from the working directory.
+
+    The forkserver starts as ``python -c ...``, which puts its working directory first on sys.path,
+    and CPython (3.11) does not apply the parent's sys.path it is handed: run from a checkout after
+    ``pip install .``, the workers would run the checkout's gaitsim and this process the installed
+    one (different code making the traces than the code that checks them; see provenance.py).
+    PYTHONSAFEPATH (Python 3.11+) drops the working directory, PYTHONPATH hands over our sys.path in
+    its order. Only the launch of the forkserver reads them; they are restored at once.
+    """
+    keys = ("PYTHONSAFEPATH", "PYTHONPATH")
+    saved = {k: os.environ.get(k) for k in keys}
+    os.environ["PYTHONSAFEPATH"] = "1"
+    os.environ["PYTHONPATH"] = os.pathsep.join(p or os.getcwd() for p in sys.path)
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+@contextlib.contextmanager
 def _importable_main():
     """Start workers without re-importing ``__main__`` (they only run gaitsim.sweep functions).
 
@@ -730,7 +755,7 @@ def _run_processes(todo: list[Episode], out: Path, done, workers: int, **_) -> N
         done(ep, outcome, "finished")
 
     try:
-        with _importable_main():   # the workers start during the first submits
+        with _importable_main(), _workers_import_like_us():   # the workers start during the first submits
             for ep in todo:
                 futures[pool.submit(_process_job, ep.config, str(out / ep.file))] = ep
         done(None, None, "submitted")

@@ -198,6 +198,23 @@ def test_a_file_made_by_other_code_is_run_again(tmp_path):
     assert_folder_consistent(out, 2)
 
 
+@pytest.mark.skipif(sys.version_info < (3, 11), reason="PYTHONSAFEPATH is Python 3.11+")
+def test_workers_import_gaitsim_from_where_we_did_not_from_the_working_directory(tmp_path, monkeypatch):
+    """The forkserver starts as `python -c` in our working directory; a gaitsim package there (a checkout,
+    with the installed copy running the sweep) must not be what the workers run."""
+    import gaitsim
+    from gaitsim.sweep import _workers_import_like_us
+    (tmp_path / "gaitsim").mkdir()
+    (tmp_path / "gaitsim" / "__init__.py").write_text("")
+    monkeypatch.chdir(tmp_path)
+    probe = [sys.executable, "-c", "import gaitsim; print(gaitsim.__file__)"]
+    before = dict(os.environ)
+    with _workers_import_like_us():
+        seen = subprocess.run(probe, capture_output=True, text=True, check=True).stdout.strip()
+    assert Path(seen).resolve() == Path(gaitsim.__file__).resolve()
+    assert dict(os.environ) == before   # restored
+
+
 def test_failed_episodes_are_recorded_and_the_sweep_goes_on(tmp_path, monkeypatch):
     bad = tmp_path / "bad.urdf"
     bad.write_text("<robot name='x'><link name=")
