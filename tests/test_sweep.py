@@ -348,9 +348,11 @@ def test_ctrl_c_stops_keeps_manifest_consistent_and_resumes(tmp_path):
     out = tmp_path / "out"
     proc = _start(path, out)
     _wait_for_file(out, proc)
+    files_at_signal = len(list(out.glob("*.h5")))
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=30)
-    assert proc.returncode == 1 and "interrupted" in err and "resume" in err
+    out_text, err = proc.communicate(timeout=30)
+    assert proc.returncode == 1 and "interrupted" in err and "resume" in err, (
+        proc.returncode, files_at_signal, out_text[-500:], err[-2000:])   # what the sweep did instead
     df = assert_folder_consistent(out, 8)
     files = {p.name for p in out.glob("*.h5")}
     assert files == {f for f in df.file if isinstance(f, str)}   # the manifest lists exactly the files
