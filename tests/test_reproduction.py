@@ -68,6 +68,15 @@ def test_medium_speed_trots_with_load_feedback():
     assert abs(row["speed"] - 1.1) < 0.2
 
 
+def test_a_forward_lean_walks_diagonally_only_with_load_feedback():
+    """Fast check of the lean mechanism: a 4 N forward push at 0.35 m/s (where the unpushed model trots)
+    gives a DS-walk with k2 > 0 and leaves the trot with k2 = 0 (the slow test below checks its tilts)."""
+    with_fb = gait("speed=0.35", "perturbation.push=4", "feedback.k2=0.07", "seed=0")
+    without = gait("speed=0.35", "perturbation.push=4", "feedback.k2=0", "seed=0")
+    assert with_fb["gait"] == "DS-walk" and with_fb["steady"], with_fb["gait"]
+    assert without["gait"] == "trot" and without["steady"], without["gait"]
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("speed", [0.23, 0.46, 1.08, 1.85, 2.4, 2.7])
 def test_no_feedback_always_trots(speed):
