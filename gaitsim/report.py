@@ -178,7 +178,7 @@ def nine_cells_line(fb: pd.DataFrame, lean: pd.DataFrame) -> str:
     plain = cells_with_their_gait(fb)
     line = f"The gait the rule predicts is observed in {len(plain)} of the 9 cells without a push ({names(plain)})"
     if not lean.empty:
-        extra = cells_with_their_gait(lean[lean.status == "ok"]) - plain
+        extra = cells_with_their_gait(lean) - plain   # the rule's population: finished, constant speed, k2 > 0
         line += (f"; the lean probes add {len(extra)} ({names(extra)}): {len(plain | extra)} of 9 in all")
     return line + ".\n"
 
@@ -189,7 +189,6 @@ def lean_section(lean: pd.DataFrame) -> str:
     pitch and the measured speed, and the 3x3 table of those with k2 > 0. '' if there are none."""
     if lean.empty:
         return ""
-    ok = lean[lean.status == "ok"]
     lines = ["Mean pitch positive nose-down. '~': not steady. 'in own cell': steady episodes whose measured "
              "tilts are the cell of their gait (the rule's prediction).", "",
              "| target speed [m/s] | push [N] | k2 [1/N] | episodes | gaits | in own cell | mean pitch [deg] "
@@ -204,8 +203,7 @@ def lean_section(lean: pd.DataFrame) -> str:
         own = f"{int(obeys_rule(steady).sum())}/{len(steady)}" if k2 > 0 else "- (no feedback)"
         lines.append(f"| {v:g} | {f:+g} | {k2:g} | {len(e)} | {gaits} | {own} "
                      f"| {_fmt(np.degrees(fine.pitch_mean.mean()))} | {_fmt(fine.speed.min())}-{_fmt(fine.speed.max())} |")
-    fb = ok[ok.k2 > 0]
-    table = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
+    table = tilt_table_markdown(lean) if (lean.k2 > 0).any() else "(no k2 > 0 episodes)\n"
     return "\n".join(lines) + "\n\n### The 3x3 table of the leaned episodes (k2 > 0)\n\n" + table
 
 
@@ -365,12 +363,13 @@ def build_report(name: str, out: str | Path) -> Path:
             title += f" ({_ended(r)})"
         made += figures.ramp_figure(traces, r["timeline"], title, out / ramp_figure_name(r))
     table_ep = tilt_table_markdown(fb) if not fb.empty else "(no k2 > 0 episodes)\n"
+    cells = nine_cells_line(fb, lean)
     table_st = stride_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     sens = window_sensitivity(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     thr = threshold_sensitivity(st[st.k2 > 0], fb) if not st.empty else "(no strides)\n"
     (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
-                                       nine_cells_line(fb, lean) +
+                                       cells +
                                        "\n## Strides\n\n" + table_st +
                                        "\n## Which window of the stance explains the lag\n\n" + sens +
                                        "\n## The tilt threshold (sensitivity; the tables above use the "
@@ -405,7 +404,7 @@ def build_report(name: str, out: str | Path) -> Path:
               f"steady: {int(base.steady.astype(bool).sum())}.", "",
               "## With load feedback: steady gaits per class", "", stats,
               "## Ramps (gait by stride; runs shorter than 3 strides shown as 'mixed')", "", seq,
-              "## The 3x3 table", "", table_ep, nine_cells_line(fb, lean), "### By stride", "", table_st,
+              "## The 3x3 table", "", table_ep, cells, "### By stride", "", table_st,
               "### Which part of the pair's stance explains the lag (sign agreement)", "", sens,
               "### The rule's agreement against the tilt threshold", "", thr,
               f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "

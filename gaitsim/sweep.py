@@ -870,9 +870,10 @@ def _row(ep: Episode, swept: list[str], status: str, reason: str, file: str, sum
     return row
 
 
-def _row_from_file(ep: Episode, swept: list[str], path: Path, old: Optional[dict], reserved: set) -> dict:
-    """The manifest row of a finished file: the old row's figures if it matches, else read the file."""
-    status = episode_file_status(path)
+def _row_from_file(ep: Episode, swept: list[str], path: Path, old: Optional[dict], reserved: set,
+                   status: str) -> dict:
+    """The manifest row of a finished file (``status`` as read from it): the old row's figures if it
+    matches, else read the file."""
     if old is not None and old.get("status") == status and old.get("file") == ep.file:
         figures = {k: v for k, v in old.items() if k not in reserved}
         reason = old.get("reason") if isinstance(old.get("reason"), str) else ""
@@ -1020,7 +1021,7 @@ def _run_sweep(sweep: Sweep, out, workers, force, executor, client, progress, lo
             fpath = out / ep.file
             st, current = _finished(fpath)
             if st is not None:
-                rows[ep.hash] = _row_from_file(ep, swept, fpath, old_rows.get(ep.hash), reserved)
+                rows[ep.hash] = _row_from_file(ep, swept, fpath, old_rows.get(ep.hash), reserved, st)
             else:
                 rows[ep.hash] = _row(ep, swept, "pending", "", "", {}, {})
             if not current or force:
