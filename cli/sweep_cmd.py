@@ -69,5 +69,5 @@ def sweep(
         raise typer.Exit(EXIT_FAILED)
 
 
-def _terminate(signum, frame):  # SIGTERM: stop like Ctrl-C, so the manifest is written
-    raise KeyboardInterrupt
+def _terminate(signum, frame):  # SIGTERM: stop like Ctrl-C (the sweep's own handler), so the manifest is written
+    signal.raise_signal(signal.SIGINT)

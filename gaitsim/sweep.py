@@ -725,17 +725,56 @@ def _importable_main():
             setattr(main, k, v)
 
 
+class _CtrlC:
+    """Ctrl-C during a sweep: remember it, tell running episodes to stop, raise KeyboardInterrupt.
+
+    The default handler only raises; CPython drops that exception when the signal is handled
+    while a finalizer (``__del__``, a weakref callback) runs in the main thread ("Exception
+    ignored in ..."), and the sweep would go on as if no Ctrl-C had come. Here the request is
+    kept in ``requested`` and the stop callbacks have run before anything is raised, so the
+    sweep stops either way and ``_run_sweep`` raises again once the executor has returned.
+    """
+
+    def __init__(self):
+        self.requested = False
+        self.on_request: list[Callable[[], None]] = []
+
+    def __call__(self, signum, frame):
+        self.requested = True
+        for f in self.on_request:
+            with contextlib.suppress(Exception):
+                f()
+        raise KeyboardInterrupt
+
+    @contextlib.contextmanager
+    def installed(self):
+        """Handle SIGINT while inside, if this is the main thread and no one else handles it."""
+        import threading
+        if (threading.current_thread() is not threading.main_thread()
+                or signal.getsignal(signal.SIGINT) is not signal.default_int_handler):
+            yield self
+            return
+        signal.signal(signal.SIGINT, self)
+        try:
+            yield self
+        finally:
+            signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def _run_serial(todo: list[Episode], out: Path, done, **_) -> None:
     for ep in todo:
         done(ep, None, "running")
         done(ep, run_one(ep.config, out / ep.file), "finished")
 
 
-def _run_processes(todo: list[Episode], out: Path, done, workers: int, **_) -> None:
+def _run_processes(todo: list[Episode], out: Path, done, workers: int, ctrl_c: Optional[_CtrlC] = None,
+                   **_) -> None:
     from concurrent.futures import ProcessPoolExecutor, as_completed
     from concurrent.futures.process import BrokenProcessPool
     ctx = _mp_context()
     stop = ctx.Event()
+    if ctrl_c is not None:
+        ctrl_c.on_request.append(stop.set)   # running episodes end within 1000 steps, unwritten
     lifeline, keep_alive = ctx.Pipe(duplex=False)   # workers get the read end only
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_init_worker,
                                initargs=(stop, lifeline))
@@ -1074,9 +1113,11 @@ def _run_sweep(sweep: Sweep, out, workers, force, executor, client, progress, lo
 
         run = {"serial": _run_serial, "process": _run_processes, "dask": _run_dask}[executor]
         try:
-            with prog:
+            with prog, _CtrlC().installed() as ctrl_c:
                 if todo:
-                    run(todo, out, done, workers=n_workers, client=client)
+                    run(todo, out, done, workers=n_workers, client=client, ctrl_c=ctrl_c)
+                if ctrl_c.requested:   # a Ctrl-C whose KeyboardInterrupt was lost on the way
+                    raise KeyboardInterrupt
         except KeyboardInterrupt:
             stats["interrupted"] = True
             write_manifest(_frame(rows), out)

@@ -343,13 +343,14 @@ def test_sigkill_mid_run_then_resume(tmp_path):
         read_episode(f)  # every file complete and valid
 
 
-def test_ctrl_c_stops_keeps_manifest_consistent_and_resumes(tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["ctrl_c", "sigterm"])
+def test_ctrl_c_stops_keeps_manifest_consistent_and_resumes(tmp_path, sig):
     path = sweep_file(tmp_path, "sweep:\n  grid: {seed: [0, 1, 2, 3, 4, 5, 6, 7]}\n", duration=4.0)
     out = tmp_path / "out"
     proc = _start(path, out)
     _wait_for_file(out, proc)
     files_at_signal = len(list(out.glob("*.h5")))
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     out_text, err = proc.communicate(timeout=30)
     assert proc.returncode == 1 and "interrupted" in err and "resume" in err, (
         proc.returncode, files_at_signal, out_text[-500:], err[-2000:])   # what the sweep did instead
@@ -359,6 +360,44 @@ def test_ctrl_c_stops_keeps_manifest_consistent_and_resumes(tmp_path):
     assert set(df.status) <= {"ok", "pending", "interrupted"} and (df.status != "ok").any()
     again = run_sweep(path, out=out, workers=2, progress=False)
     assert again.attrs["sweep"]["ran"] == 8 - len(files) and (again.status == "ok").all()
+
+
+_CTRL_C_IN_FINALIZER = """
+import signal, sys
+import gaitsim.sweep as sw
+real_row, fired = sw._row, []
+
+class CtrlCInFinalizer:
+    def __del__(self):
+        signal.raise_signal(signal.SIGINT)
+
+def row(ep, swept, status, *a):   # the first finished episode: Ctrl-C while a finalizer runs
+    if status == "ok" and not fired:
+        fired.append(1)
+        CtrlCInFinalizer()
+    return real_row(ep, swept, status, *a)
+
+sw._row = row
+try:
+    sw.run_sweep(sys.argv[1], out=sys.argv[2], workers=2, progress=False)
+except KeyboardInterrupt:
+    sys.exit(1)
+"""
+
+
+def test_ctrl_c_lost_in_a_finalizer_still_stops_the_sweep(tmp_path):
+    # CPython drops a KeyboardInterrupt raised while a finalizer runs; with only the default
+    # handler this sweep ran all 8 episodes and exited 0 (a rare failure of the test above)
+    path = sweep_file(tmp_path, "sweep:\n  grid: {seed: [0, 1, 2, 3, 4, 5, 6, 7]}\n", duration=4.0)
+    script = tmp_path / "ctrl_c.py"
+    script.write_text(_CTRL_C_IN_FINALIZER)
+    out = tmp_path / "out"
+    r = subprocess.run([sys.executable, str(script), str(path), str(out)], capture_output=True, text=True,
+                       timeout=120)
+    assert "Exception ignored in" in r.stderr, r.stderr   # the interrupt was swallowed, as meant
+    assert r.returncode == 1, r.stderr
+    df = assert_folder_consistent(out, 8)
+    assert (df.status == "interrupted").any() and set(df.status) <= {"ok", "interrupted"}
 
 
 def test_manifest_write_is_atomic(tmp_path, monkeypatch):
