@@ -1,6 +1,6 @@
 # A 500-episode gait map: 25 target speeds x 10 values of k2 x 2 seeds, 20 s each.
 #   gaitsim sweep configs/gait_map.yaml      -> results/gait_map/ (fig_gait_map.png, gait_map.md)
-# About 6-8 min on 2 cores (docs/sweep.md has the measured time).
+# About 12-16 min on 2 cores at the 0.5 ms step (docs/sweep.md has the measured time).
 base: model.yaml
 report: gait_map
 duration: 20

@@ -7,8 +7,8 @@ duration: 20
 analysis:
   warmup: 5
 sweep:
-  # constant speeds: the speed_map's calibration points plus 1.3 and 1.55-1.65 m/s, where the canters
-  # live ("the canters only emerged over a small range of speeds"), both models, six initial CPG states
+  # constant speeds: the speed_map's calibration points but 2.26, plus 1.3 and 2.4 m/s and 1.55-1.65 m/s,
+  # where the canters live ("the canters only emerged over a small range of speeds"), both models, six initial CPG states
   - grid:
       speed: [0.23, 0.46, 0.74, 1.08, 1.3, 1.48, 1.55, 1.6, 1.65, 1.85, 2.4, 2.7]
       feedback.k2: [0.0, 0.07]
@@ -35,7 +35,7 @@ sweep:
     grid:
       feedback.k2: [0.0, 0.07]
       seed: [0, 1, 2, 3, 4, 5]
-  # the paper's ramps at +-0.14 m/s^2 (10 s held at the start speed, ~10 s at the end)
+  # the paper's ramps at +-0.14 m/s^2 (10 s held at the start speed, 11-14 s at the end)
   - set: {duration: 39}
     grid:
       feedback.k2: [0.0, 0.07]

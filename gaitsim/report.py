@@ -397,8 +397,9 @@ def build_report(name: str, out: str | Path) -> Path:
     if lean_md:
         (out / "lean.md").write_text("# Lean probes (perturbation.push)\n\n" + lean_md)
     report = [f"# gaitsim paper reproduction: {out}", "",
-              f"{len(df)} episodes ({len(const)} constant-speed ok, {len(ramps)} ramps); "
-              f"status counts: {dict(Counter(df.status))}.", "",
+              f"{len(df) + len(lean)} episodes ({len(const)} constant-speed ok, "
+              + (f"{len(lean)} lean probes in lean.md, " if len(lean) else "")
+              + f"{len(ramps)} ramps); status counts: {dict(Counter(df.status) + Counter(lean.status))}.", "",
               "## Without load feedback (k2 = 0)", "",
               f"Gaits of {len(base)} constant-speed episodes: {dict(k0)}; "
               f"steady: {int(base.steady.astype(bool).sum())}.", "",

@@ -100,7 +100,9 @@ def test_leaned_episodes_are_reported_apart_from_the_model(tmp_path):
     n_unpushed_fb = int(((summary.push == 0) & (summary.k2 > 0) & summary.steady).sum())
     share = (out / "tilt_table.md").read_text().split("predicts from the measured tilts: ")[1].split(" ")[0]
     assert share.endswith(f"/{n_unpushed_fb}"), share
-    assert "Lean probes" in (out / "report.md").read_text()
+    report = (out / "report.md").read_text()
+    assert "Lean probes" in report
+    assert "4 episodes (2 constant-speed ok, 2 lean probes in lean.md, 0 ramps)" in report   # every file counted
 
 
 def test_gait_example_is_the_purest_then_most_typical_episode():
