@@ -761,10 +761,13 @@ class _CtrlC:
             signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
-def _run_serial(todo: list[Episode], out: Path, done, **_) -> None:
+def _run_serial(todo: list[Episode], out: Path, done, ctrl_c: Optional[_CtrlC] = None, **_) -> None:
+    stop = (lambda: ctrl_c.requested) if ctrl_c is not None else None   # a Ctrl-C whose exception was lost
     for ep in todo:
+        if stop is not None and stop():
+            raise KeyboardInterrupt
         done(ep, None, "running")
-        done(ep, run_one(ep.config, out / ep.file), "finished")
+        done(ep, run_one(ep.config, out / ep.file, stop), "finished")
 
 
 def _run_processes(todo: list[Episode], out: Path, done, workers: int, ctrl_c: Optional[_CtrlC] = None,

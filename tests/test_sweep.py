@@ -379,25 +379,26 @@ def row(ep, swept, status, *a):   # the first finished episode: Ctrl-C while a f
 
 sw._row = row
 try:
-    sw.run_sweep(sys.argv[1], out=sys.argv[2], workers=2, progress=False)
+    sw.run_sweep(sys.argv[1], out=sys.argv[2], workers=2, progress=False, executor=sys.argv[3])
 except KeyboardInterrupt:
     sys.exit(1)
 """
 
 
-def test_ctrl_c_lost_in_a_finalizer_still_stops_the_sweep(tmp_path):
+@pytest.mark.parametrize("executor", ["process", "serial"])
+def test_ctrl_c_lost_in_a_finalizer_still_stops_the_sweep(tmp_path, executor):
     # CPython drops a KeyboardInterrupt raised while a finalizer runs; with only the default
     # handler this sweep ran all 8 episodes and exited 0 (a rare failure of the test above)
     path = sweep_file(tmp_path, "sweep:\n  grid: {seed: [0, 1, 2, 3, 4, 5, 6, 7]}\n", duration=4.0)
     script = tmp_path / "ctrl_c.py"
     script.write_text(_CTRL_C_IN_FINALIZER)
     out = tmp_path / "out"
-    r = subprocess.run([sys.executable, str(script), str(path), str(out)], capture_output=True, text=True,
+    r = subprocess.run([sys.executable, str(script), str(path), str(out), executor], capture_output=True, text=True,
                        timeout=120)
     assert "Exception ignored in" in r.stderr, r.stderr   # the interrupt was swallowed, as meant
     assert r.returncode == 1, r.stderr
     df = assert_folder_consistent(out, 8)
-    assert (df.status == "interrupted").any() and set(df.status) <= {"ok", "interrupted"}
+    assert (df.status != "ok").any() and set(df.status) <= {"ok", "interrupted", "pending"}
 
 
 def test_manifest_write_is_atomic(tmp_path, monkeypatch):
