@@ -2,6 +2,7 @@
 
     python studies/pitch_modes.py bodies [--csv F]   # five bodies x six speeds
     python studies/pitch_modes.py top    [--csv F]   # the top point's stance hip and leg gains, 2.7 m/s
+    python studies/pitch_modes.py top_candidates     # studies/top_pitch.py's candidates C and D, 2.4 and 2.7 m/s
 
 The paper's model pitches once per stride at high speed without load feedback (Fig. 2); ours
 pitches twice per stride at every speed. A kick to the whole body's pitch rate
@@ -32,8 +33,11 @@ SPEEDS = [0.23, 1.08, 1.48, 1.85, 2.26, 2.7]
 # the speed parameters of the top speed_map point (2.70 m/s), on the shipped body
 TOP = {f"top: hip kp {kp}, leg kp {lk}": [f"speed_map.7.stance_hip_kp={kp}", f"speed_map.7.stance_length_kp={lk}"]
        for kp in (13, 17, 21, 25) for lk in (2000, 2500, 3000)}
-GRIDS = {"bodies": (BODIES, SPEEDS), "top": (TOP, [2.7])}
-SETTINGS = {**BODIES, **TOP}
+import top_pitch  # noqa: E402  (studies/ is the script's folder, hence on sys.path)
+CANDIDATES = {"shipped top": [], "top C": top_pitch.overrides(top_pitch.CANDIDATE_C),
+              "top D": top_pitch.overrides(top_pitch.CANDIDATE_D)}
+GRIDS = {"bodies": (BODIES, SPEEDS), "top": (TOP, [2.7]), "top_candidates": (CANDIDATES, [2.4, 2.7])}
+SETTINGS = {**BODIES, **TOP, **CANDIDATES}
 
 
 def harmonics(traces) -> tuple[np.ndarray, np.ndarray]:
