@@ -3,8 +3,8 @@
     python studies/ramp_walk_tilts.py results/paper
 
 For each k2 > 0 ramp of a finished main job: the last 12 walk strides of a deceleration (the first 12
-of an acceleration), counted by (gait, tilt of pair 1 + tilt of pair 2), the tilts measured as in the
-3x3 table (analysis.late_stance, analysis.tilt_threshold; u = up, l = level, d = down).
+of an acceleration), counted by (gait, tilt of pair 1 + tilt of pair 2) from the stride-by-stride
+timeline (`gaitsim classify --timeline`; tilts as in the 3x3 table: u = up, l = level, d = down).
 """
 from __future__ import annotations
 
@@ -15,10 +15,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from gaitsim.analysis.events import swing_onsets
-from gaitsim.analysis.gaits import strides
-from gaitsim.analysis.summary import _analysis_config
-from gaitsim.analysis.tilt import stride_tilts
+from gaitsim.analysis import gait_timeline
 from gaitsim.record import read_episode
 
 N = 12
@@ -28,13 +25,10 @@ if __name__ == "__main__":
     summary = pd.read_csv(out / "summary.csv")
     for _, row in summary[summary.ramp & (summary.k2 > 0)].iterrows():
         traces, attrs = read_episode(out / row.file)
-        a = _analysis_config(attrs)
-        cfg = yaml.safe_load(attrs["config"])
-        st = strides(swing_onsets(traces), a.level_threshold, t_from=float(cfg["initial"]["startup"]))
-        tilts = stride_tilts(traces, st, a.late_stance, a.tilt_threshold)   # (tilt 1, tilt 2, ...)
-        walks = [(s.gait, t[0][0] + t[1][0]) for s, t in zip(st, tilts) if s.gait.endswith("walk")]
-        sp = cfg["speed"]
-        decel = sp["start"] > sp["end"]
+        walks = [(s["gait"], s["tilt_pair1"][0] + s["tilt_pair2"][0]) for s in gait_timeline(traces, attrs)
+                 if s["gait"].endswith("walk")]
+        ramp = yaml.safe_load(attrs["config"])["speed"]   # {start, end, accel}
+        decel = ramp["start"] > ramp["end"]
         part = walks[-N:] if decel else walks[:N]
-        print(f"{row.file}  {'decel' if decel else 'accel'} {sp['accel']} m/s^2 seed {cfg['seed']}: "
+        print(f"{row.file}  {'decel' if decel else 'accel'} at {ramp['accel']} m/s^2, seed {row.seed}: "
               + ", ".join(f"{g} {t} x{n}" for (g, t), n in Counter(part).items()))

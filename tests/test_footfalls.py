@@ -85,3 +85,21 @@ def test_the_timeline_gives_each_strides_footfall_order(tmp_path):
     tl = gait_timeline(r.traces, r.attrs())
     assert len(tl) >= 10
     assert {s["footfall_order"] for s in tl[:-1]} == {FOOTFALL_ORDER["trot"]}
+
+
+def test_the_timeline_gives_each_strides_tilts_as_the_episode_does():
+    """The timeline's per-stride tilts are the ones the episode's tilt (and the 3x3 table) is the mode of."""
+    from collections import Counter
+
+    from gaitsim import load_config, run_episode
+    from gaitsim.analysis import gait_timeline, summarize
+    from tests.conftest import ROOT
+    r = run_episode(load_config(ROOT / "configs" / "model.yaml",
+                                ["speed=0.23", "duration=9", "initial.startup=2", "analysis.warmup=3",
+                                 "analysis.steady_strides=3"]))
+    row, tl = summarize(r.traces, r.attrs()), gait_timeline(r.traces, r.attrs())
+    mine = [s for s in tl if s["time"] >= 3.0 and s["gait"] == row["gait"]]
+    assert len(mine) >= 5 and {s["tilt_pair1"] for s in tl} <= {"up", "level", "down", "none"}
+    for pair in ("tilt_pair1", "tilt_pair2"):
+        assert Counter(s[pair] for s in mine).most_common(1)[0][0] == row[pair]
+    assert all((s["pitch_pair1"] < 0) == (s["tilt_pair1"] == "up") for s in mine if s["tilt_pair1"] != "level")

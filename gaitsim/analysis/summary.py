@@ -153,7 +153,9 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
 
 
 def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None) -> list[dict]:
-    """Gait stride by stride (for ramps): start time, target speed, measured speed, lags, gait.
+    """Gait stride by stride (for ramps): start time, target speed, measured speed, lags, gait,
+    footfall order, and each pair's tilt (``tilt_pair1``/``tilt_pair2``, as in the 3x3 table) with
+    its mean late-stance pitch (rad, positive nose-down).
 
     Strides start after the config's start-up blend (``initial.startup``), not the warm-up: a
     ramp's first speeds matter."""
@@ -166,7 +168,8 @@ def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = N
         t_from = 0.0
     out = []
     st = strides(onsets, a.level_threshold, t_from=t_from)
-    for s, (order, _, _) in zip(st, episode_footfalls(traces, st, a.level_threshold)):
+    tilts = stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
+    for s, (order, _, _), tilt in zip(st, episode_footfalls(traces, st, a.level_threshold), tilts):
         i0, i1 = np.searchsorted(time, [s.start, s.start + s.period])
         i1 = min(i1, len(time) - 1)
         if i1 <= i0:
@@ -174,7 +177,8 @@ def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = N
         speed = (traces["body/x"][i1] - traces["body/x"][i0]) / (time[i1] - time[i0])
         out.append({"time": s.start, "speed_target": float(traces["body/speed_target"][i0]),
                     "speed": float(speed), "period": s.period, "lag1": s.lag1, "lag2": s.lag2, "gait": s.gait,
-                    "footfall_order": order})
+                    "footfall_order": order, "tilt_pair1": tilt[0], "tilt_pair2": tilt[1],
+                    "pitch_pair1": tilt[2], "pitch_pair2": tilt[3]})
     return out
 
 
