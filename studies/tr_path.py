@@ -4,6 +4,7 @@
     python studies/tr_path.py top    [--csv F]   # Tr raised from the 1.85 or 2.26 m/s point up, 1.3-2.7 m/s
     python studies/tr_path.py combined [--csv F] # slower Tr from 1.48 m/s up with a stiffer stance leg there
     python studies/tr_path.py slow_end [--csv F] # Tr changed at the slow end only (the walks), 0.23-1.08 m/s
+    python studies/tr_path.py combined_soft      # slower Tr from 1.48 m/s up with a softer stance leg at 1.48-1.85
 
 The paper lists Tr among its seven speed parameters; the shipped path keeps it at the recovered
 0.0473 s at every speed (docs/modelling-choices.md). Faster or slower neurons change how far a
@@ -38,6 +39,10 @@ COMBINED = {
     "tr55_k2000": ([TR] * 4 + [0.055, 0.060, 0.060, 0.060], [1500] * 4 + [2000, 2250, 2500, 2500]),
     "tr51_k1750": ([TR] * 4 + [0.051, 0.055, 0.058, 0.060], [1500] * 4 + [1750, 2000, 2250, 2500]),
     "tr51_k1500": ([TR] * 4 + [0.051, 0.055, 0.058, 0.060], [1500] * 6 + [2000, 2500]),
+    # session 12: a softer stance leg at 1.48-1.85 m/s instead (it alone gave a DS-walk pattern there),
+    # to cancel the slower neurons' LS pattern; Tr one value from 1.48 m/s up
+    **{f"tr{int(t * 1000)}_k{k}": ([TR] * 4 + [t] * 4, [1500] * 4 + [k, k, 2000, 2500])
+       for t in (0.055, 0.060) for k in (1500, 1250, 1000)},
 }
 GRIDS = {
     "medium": (["faster", "fastest", "slower"], [1.08, 1.2, 1.3, 1.4, 1.48, 1.7, 1.85, 2.1, 2.4, 2.7]),
@@ -45,6 +50,7 @@ GRIDS = {
             [1.3, 1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1, 2.26, 2.4, 2.55, 2.7]),
     "combined": (list(COMBINED), [1.08, 1.3, 1.48, 1.6, 1.7, 1.85, 2.0, 2.26, 2.4, 2.7]),
     "slow_end": (["slow_060", "slow_070", "fast_040"], [0.23, 0.35, 0.46, 0.74, 1.08]),
+    "combined_soft": ([f"tr{t}_k{k}" for t in (55, 60) for k in (1500, 1250, 1000)], [1.3, 1.48, 1.6, 1.75, 1.9, 2.1]),
 }
 
 
