@@ -5,6 +5,7 @@
     python studies/tr_path.py combined [--csv F] # slower Tr from 1.48 m/s up with a stiffer stance leg there
     python studies/tr_path.py slow_end [--csv F] # Tr changed at the slow end only (the walks), 0.23-1.08 m/s
     python studies/tr_path.py combined_soft      # slower Tr from 1.48 m/s up with a softer stance leg at 1.48-1.85
+    python studies/tr_path.py combined_swing     # ... with a shorter swing leg at 1.48-1.85 instead
 
 The paper lists Tr among its seven speed parameters; the shipped path keeps it at the recovered
 0.0473 s at every speed (docs/modelling-choices.md). Faster or slower neurons change how far a
@@ -43,6 +44,9 @@ COMBINED = {
     # to cancel the slower neurons' LS pattern; Tr one value from 1.48 m/s up
     **{f"tr{int(t * 1000)}_k{k}": ([TR] * 4 + [t] * 4, [1500] * 4 + [k, k, 2000, 2500])
        for t in (0.055, 0.060) for k in (1500, 1250, 1000)},
+    # and a shorter swing leg at 1.48-1.85 m/s (alone: a DS pattern near 1.15 m/s), (Tr, stance leg, swing leg)
+    **{f"tr{int(t * 1000)}_swing{int(l * 1000)}": ([TR] * 4 + [t] * 4, [], [0.117] * 4 + [l, l, 0.106, 0.095])
+       for t in (0.055, 0.060) for l in (0.112, 0.107)},
 }
 GRIDS = {
     "medium": (["faster", "fastest", "slower"], [1.08, 1.2, 1.3, 1.4, 1.48, 1.7, 1.85, 2.1, 2.4, 2.7]),
@@ -51,13 +55,15 @@ GRIDS = {
     "combined": (list(COMBINED), [1.08, 1.3, 1.48, 1.6, 1.7, 1.85, 2.0, 2.26, 2.4, 2.7]),
     "slow_end": (["slow_060", "slow_070", "fast_040"], [0.23, 0.35, 0.46, 0.74, 1.08]),
     "combined_soft": ([f"tr{t}_k{k}" for t in (55, 60) for k in (1500, 1250, 1000)], [1.3, 1.48, 1.6, 1.75, 1.9, 2.1]),
+    "combined_swing": ([f"tr{t}_swing{l}" for t in (55, 60) for l in (112, 107)], [1.3, 1.48, 1.6, 1.75, 1.9, 2.1]),
 }
 
 
 def one(job: dict) -> dict:
-    tr, kp = COMBINED[job["path"]] if job["path"] in COMBINED else (PATHS[job["path"]], [])
+    tr, kp, swing = (tuple(COMBINED[job["path"]]) + ([],))[:3] if job["path"] in COMBINED else (PATHS[job["path"]], [], [])
     trs = [f"speed_map.{i}.tr={v}" for i, v in enumerate(tr)] + \
-        [f"speed_map.{i}.stance_length_kp={v}" for i, v in enumerate(kp)]
+        [f"speed_map.{i}.stance_length_kp={v}" for i, v in enumerate(kp)] + \
+        [f"speed_map.{i}.swing_length_target={v}" for i, v in enumerate(swing)]
     return job_row(job, trs + ["feedback.k2=0.07"])
 
 
