@@ -391,7 +391,6 @@ def build_report(name: str, out: str | Path) -> Path:
     seq = ramp_sequences(ramps)
     (out / "ramps.md").write_text(seq)
     k0 = Counter(base.gait)
-    ok, n = rule_share(fb)
     a = _analysis_config(read_episode(out / first_file)[1])
     lean_md = lean_section(lean)
     if lean_md:

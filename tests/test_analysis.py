@@ -5,7 +5,7 @@ import pytest
 from gaitsim.analysis import GAIT_TABLE, strides
 from gaitsim.analysis.events import rising_edges
 from gaitsim.analysis.gaits import episode_gait, follows
-from gaitsim.analysis.table import cells_with_their_gait, rule_share, tilt_table_markdown
+from gaitsim.analysis.table import cells_with_their_gait, rule_share, tilt_table_markdown, wilson_interval
 
 # swing-onset phase of (LF, RF, LH, RH) for each gait, lags of 0.2 where a pair splits
 Q = 0.2
@@ -73,6 +73,7 @@ def test_tilt_table_counts_and_rule_share():
     ])
     assert rule_share(df) == (2, 3)
     md = tilt_table_markdown(df)
+    assert "2/3 (67%; 95% Wilson interval 21-94%)" in md
     assert "LS-walk x1, trot x1 (rule: LS-walk)" in md
     assert "RT-gallop x1 (rule: RT-gallop)" in md
     assert len(GAIT_TABLE) == 9 and len(set(GAIT_TABLE.values())) == 9
@@ -177,3 +178,13 @@ def test_follows_needs_every_family_in_order():
     assert not follows(["DS-walk", "trot", "R-canter", "U-canter-1"], ("walk", "trot", "canter", "gallop"))  # no gallop
     assert not follows(["DS-walk", "trot", "RT-gallop", "L-canter"], ("walk", "trot", "canter", "gallop"))  # canter after
     assert follows(["U-canter-1", "LT-gallop", "L-canter", "trot", "LS-walk"], ("gallop", "canter", "trot", "walk"))
+
+
+def test_wilson_interval_matches_the_textbook_values():
+    """8 of 10: 0.490-0.943 and 0 of 10: 0-0.278, as any Wilson calculator gives; 0 of 10 keeps a non-zero upper end."""
+    lo, hi = wilson_interval(8, 10)
+    assert abs(lo - 0.4902) < 5e-4 and abs(hi - 0.9433) < 5e-4
+    lo, hi = wilson_interval(0, 10)
+    assert lo == 0.0 and abs(hi - 0.2775) < 5e-4
+    lo, hi = wilson_interval(77, 106)
+    assert lo < 77 / 106 < hi and hi - lo < 0.2

@@ -32,8 +32,9 @@ def test_tiny_paper_sweep_builds_the_report(tmp_path):
     table = (out / "tilt_table.md").read_text()
     assert "rule:" in table
     # the threshold-sensitivity row at the configured threshold (0.005 rad) repeats the episode share
-    share = table.split("predicts from the measured tilts: ")[1].split(".")[0]
-    assert f"| 0.005 (0.29 deg) | {share} |" in table, share
+    share = table.split("predicts from the measured tilts: ")[1].split(";")[0]  # 'k/n (p%', before the interval
+    assert "Wilson interval" in table
+    assert f"| 0.005 (0.29 deg) | {share}) |" in table, share
     assert "k2 = 0.07, accel" in (out / "ramps.md").read_text()
     # every stride named twice: the cross-table's rows add up to the k2 > 0 constant-speed strides
     stats = (out / "gait_stats.md").read_text()

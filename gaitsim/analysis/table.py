@@ -6,6 +6,8 @@ gait the paper's rule predicts for that cell.
 """
 from __future__ import annotations
 
+import math
+
 import pandas as pd
 
 from gaitsim.analysis.gaits import GAIT_TABLE, STATES
@@ -27,6 +29,29 @@ def rule_share(df: pd.DataFrame) -> tuple[int, int]:
 
 
 POPULATION = "steady constant-speed episodes with k2 > 0"
+
+
+def wilson_interval(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """Wilson score interval (95% for z = 1.96) of a share k/n, as fractions.
+
+    Used as a reading aid for the rule's agreement: it treats each episode as an independent
+    trial over initial states, which the speeds sharing seeds only approximate. Unlike the normal
+    approximation it stays inside [0, 1] and is usable at small n and at k = 0 or n.
+    """
+    if n <= 0:
+        return math.nan, math.nan
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def share_text(k: int, n: int) -> str:
+    """'k/n (p%; 95% interval lo-hi%)' for a share of episodes."""
+    if not n:
+        return "0/0"
+    lo, hi = wilson_interval(k, n)
+    return f"{k}/{n} ({100 * k / n:.0f}%; 95% Wilson interval {100 * lo:.0f}-{100 * hi:.0f}%)"
 
 
 def rule_population(df: pd.DataFrame) -> pd.DataFrame:
@@ -82,7 +107,7 @@ def tilt_table_markdown(df: pd.DataFrame) -> str:
              "|---|" + "---|" * len(t.columns)]
     for idx, r in t.iterrows():
         lines.append(f"| {idx} | " + " | ".join(r.values) + " |")
-    share = f"{ok}/{n} ({100 * ok / n:.0f}%)" if n else "0/0"
+    share = share_text(ok, n)
     d = _steady(df)
     pushed = int((pd.to_numeric(d.push, errors="coerce").fillna(0) != 0).sum()) if "push" in d.columns else 0
     lines += ["", f"Of the {POPULATION}, those whose gait is the one the rule predicts from the measured tilts: "
