@@ -80,16 +80,24 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
 WINDOWS = (0.25, 0.5, 1.0)  # latter fractions of a pair's common stance compared in the report
 
 
+def _split_cut(st: pd.DataFrame) -> float:
+    """The |lag| from which a pair counts as split: the level threshold the strides were named with."""
+    if "level_threshold" in st.columns and len(st):
+        return float(st.level_threshold.iloc[0])
+    return 0.05
+
+
 def window_sensitivity(st: pd.DataFrame) -> str:
     """Per gait and window: how often the sign of the pitch (and of the load difference) in the
-    pair's stance matches the direction of the pair's lag, over split pair-strides (|lag| >= 0.05).
+    pair's stance matches the direction of the pair's lag, over split pair-strides (|lag| at or above
+    the level threshold, 0.05 by default).
 
     A gait's row uses the strides of steady episodes of that gait that carry its label (so fast
     strides that happen to look like a walk inside a gallop episode do not count as walks); the
     last row uses every stride."""
     if st.empty:
         return "(no strides)\n"
-    every = st
+    every, cut = st, _split_cut(st)
     st = st[st.episode_steady & (st.gait == st.episode_gait)]
     lines = ["| gait | split pair-strides | " + " | ".join(f"pitch sign, last {w:.0%}" for w in WINDOWS) + " | "
              + " | ".join(f"load sign, last {w:.0%}" for w in WINDOWS) + " |",
@@ -98,7 +106,7 @@ def window_sensitivity(st: pd.DataFrame) -> str:
         parts = []  # pair-strides of this gait, both pairs stacked
         for pair, lag in (("pair1", "lag1"), ("pair2", "lag2")):
             d = every if g == "all" else st[st.gait == g]
-            parts.append(d[np.isfinite(d[lag]) & (d[lag].abs() >= 0.05)].assign(_lag=lambda x, l=lag: x[l], _pair=pair))
+            parts.append(d[np.isfinite(d[lag]) & (d[lag].abs() >= cut)].assign(_lag=lambda x, l=lag: x[l], _pair=pair))
         d = pd.concat(parts)
         if d.empty:
             continue
@@ -200,6 +208,7 @@ def lean_section(lean: pd.DataFrame) -> str:
         if len(fine) < len(e):
             gaits += f", {len(e) - len(fine)} not ok"
         steady = fine[fine.steady.astype(bool)]
+        steady = steady[steady.tilt_pair1.isin(STATES) & steady.tilt_pair2.isin(STATES)]  # as table.rule_share
         own = f"{int(obeys_rule(steady).sum())}/{len(steady)}" if k2 > 0 else "- (no feedback)"
         lines.append(f"| {v:g} | {f:+g} | {k2:g} | {len(e)} | {gaits} | {own} "
                      f"| {_fmt(np.degrees(fine.pitch_mean.mean()))} | {_fmt(fine.speed.min())}-{_fmt(fine.speed.max())} |")
@@ -249,11 +258,12 @@ def stride_table(st: pd.DataFrame) -> str:
     lines += ["", f"Strides whose gait is the one the rule predicts from the measured tilts: "
                   f"{agree}/{n_known} ({100 * agree / max(1, n_known):.0f}%)."]
     # the mechanism itself: does the sign of each pair's lag follow the sign of its load difference?
+    cut = _split_cut(st)
     for pair, lag in (("pair1", "lag1"), ("pair2", "lag2")):
-        x = st[np.isfinite(st[lag]) & np.isfinite(st[f"load_diff_{pair}"]) & (st[lag].abs() >= 0.05)]
+        x = st[np.isfinite(st[lag]) & np.isfinite(st[f"load_diff_{pair}"]) & (st[lag].abs() >= cut)]
         if len(x):
             same = int(((x[lag] > 0) == (x[f"load_diff_{pair}"] < 0)).sum())
-            lines.append(f"- {pair}: in {same}/{len(x)} split strides (|lag| >= 0.05) the more loaded leg "
+            lines.append(f"- {pair}: in {same}/{len(x)} split strides (|lag| >= {cut:g}) the more loaded leg "
                          f"of the pair lifted later (fore-hind load difference sign vs lag sign).")
     return "\n".join(lines) + "\n"
 

@@ -188,3 +188,11 @@ def test_wilson_interval_matches_the_textbook_values():
     assert lo == 0.0 and abs(hi - 0.2775) < 5e-4
     lo, hi = wilson_interval(77, 106)
     assert lo < 77 / 106 < hi and hi - lo < 0.2
+
+
+def test_stored_analysis_settings_are_used_and_an_invalid_set_warns():
+    from gaitsim.analysis.summary import _analysis_config
+    assert _analysis_config({"config": "analysis: {warmup: 8}"}).warmup == 8
+    with pytest.warns(UserWarning, match="bogus|classified with the defaults"):
+        a = _analysis_config({"name": "x", "config": "analysis: {warmup: 8, bogus: 1}"})
+    assert a.warmup != 8

@@ -103,3 +103,42 @@ def test_the_timeline_gives_each_strides_tilts_as_the_episode_does():
     for pair in ("tilt_pair1", "tilt_pair2"):
         assert Counter(s[pair] for s in mine).most_common(1)[0][0] == row[pair]
     assert all((s["pitch_pair1"] < 0) == (s["tilt_pair1"] == "up") for s in mine if s["tilt_pair1"] != "level")
+
+
+def test_stance_fills_impact_bounces_but_keeps_swings_and_the_record_ends():
+    """A 20 ms bounce after landing is stance; a 150 ms swing and an air at either end stay air."""
+    from gaitsim.analysis.footfalls import stance
+    dt = 0.002
+    t = np.arange(0, 1.0, dt)
+    c = np.ones((len(t), 2), bool)
+    c[(t >= 0.30) & (t < 0.45), 0] = False      # swing, 150 ms
+    c[(t >= 0.50) & (t < 0.52), 0] = False      # bounce on landing, 20 ms
+    c[t < 0.03, 1] = False                      # air at the start of the record, 30 ms
+    c[t >= 0.98, 1] = False                     # and at its end
+    s = stance(c, t)
+    assert s[(t >= 0.50) & (t < 0.52), 0].all()
+    assert not s[(t >= 0.30) & (t < 0.45), 0].any()
+    assert not s[t < 0.03, 1].any() and not s[t >= 0.98, 1].any()
+    assert (s[:, 0] != c[:, 0]).sum() == 10 and (s[:, 1] == c[:, 1]).all()
+
+
+def test_flight_fraction_does_not_count_bounces_as_air():
+    """A running trot (stance 0.45 of a 0.4 s stride, flight 0.1) whose feet bounce for 10 ms after
+    landing: duty and flight come from the debounced contact, the raw flight counts the bounces."""
+    from gaitsim.analysis.summary import summarize
+    from gaitsim.config import AnalysisConfig
+    dt, period = 0.002, 0.4
+    t = np.arange(0, 12.0, dt)
+    offset = np.array([0.0, 0.5, 0.5, 0.0])                 # LF, RF, LH, RH: diagonal pairs in phase
+    phase = (t[:, None] / period + offset[None, :]) % 1.0
+    swing = phase < 0.55
+    contact = ~swing & ~((phase >= 0.56) & (phase < 0.585))  # air for 10 ms just after each landing
+    n = len(t)
+    traces = {"time": t, "legs/swing": swing, "legs/contact": contact, "cpg/flexor": swing.astype(float),
+              "body/x": 2.0 * t, "body/pitch": np.zeros(n), "body/speed_target": np.full(n, 2.0),
+              "legs/load": np.where(contact, 17.0, 0.0)}
+    row = summarize(traces, {"seed": 0}, AnalysisConfig())
+    assert row["gait"] == "trot"
+    assert row["duty_factor"] == pytest.approx(0.45, abs=0.01)
+    assert row["flight_fraction"] == pytest.approx(0.10, abs=0.01)
+    assert row["flight_fraction_raw"] == pytest.approx(0.15, abs=0.01)

@@ -54,6 +54,27 @@ def touchdowns(contact: np.ndarray, time: np.ndarray, min_air: float = MIN_AIR) 
     return out
 
 
+def stance(contact: np.ndarray, time: np.ndarray, min_air: float = MIN_AIR) -> np.ndarray:
+    """Per leg, the foot contact with its impact bounces filled: True while on the ground.
+
+    An air shorter than ``min_air`` s with contact on both sides is a bounce of the rigid contact,
+    not a swing (the same rule ``touchdowns`` uses), so it counts as stance; an air at either end
+    of the record is left as recorded. Duty factors and flight fractions are read from this, so a
+    foot chattering on landing does not count as time in the air.
+    """
+    c = np.asarray(contact, dtype=bool).copy()
+    t = np.asarray(time, dtype=float)
+    for j in range(c.shape[1]):
+        off = np.flatnonzero(c[:-1, j] & ~c[1:, j]) + 1     # first sample of each air
+        on = np.flatnonzero(~c[:-1, j] & c[1:, j]) + 1      # first sample of each contact
+        nxt = np.searchsorted(on, off)                       # the contact ending each air, len(on) if none
+        ok = nxt < len(on)
+        for a, b in zip(off[ok], on[nxt[ok]]):
+            if t[b] - t[a] < min_air:
+                c[a:b, j] = True
+    return c
+
+
 def order_string(offsets: dict[str, float], together: float) -> str:
     """Cyclic landing order read from LF, e.g. '(LF+RH)-RF-LH', from phase offsets in [0, 1)."""
     legs = sorted(offsets, key=lambda k: offsets[k])

@@ -1,6 +1,7 @@
 """Per-episode summary: speed, stride, duty factors, lags, gait, tilts, frequency ratio."""
 from __future__ import annotations
 
+import warnings
 from collections import Counter
 from pathlib import Path
 
@@ -8,7 +9,7 @@ import numpy as np
 import yaml
 
 from gaitsim.analysis.events import swing_onsets
-from gaitsim.analysis.footfalls import FOOTFALL_ORDER, circular_mean, episode_footfalls
+from gaitsim.analysis.footfalls import FOOTFALL_ORDER, circular_mean, episode_footfalls, stance
 from gaitsim.analysis.gaits import episode_gait, strides
 from gaitsim.analysis.tilt import stride_tilts
 from gaitsim.config import AnalysisConfig
@@ -16,9 +17,13 @@ from gaitsim.record import read_episode
 
 
 def _analysis_config(attrs: dict) -> AnalysisConfig:
+    """The analysis settings stored with an episode; the defaults, with a warning, for a file whose
+    stored settings do not validate (a file from another config version)."""
     try:
         return AnalysisConfig.model_validate(yaml.safe_load(attrs["config"]).get("analysis", {}))
-    except Exception:  # a file from another config version: defaults
+    except Exception as e:
+        warnings.warn(f"episode {attrs.get('name', '?')}: its stored analysis settings do not validate "
+                      f"({type(e).__name__}: {str(e).splitlines()[0]}); classified with the defaults", stacklevel=2)
         return AnalysisConfig()
 
 
@@ -117,13 +122,17 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     inside = np.zeros(len(time), bool)
     for s in mine:
         inside |= (time >= s.start) & (time < s.start + s.period)
-    contact = traces["legs/contact"][inside]
+    # duty and flight from the feet with their impact bounces filled (footfalls.stance); the raw
+    # contact's flight, bounces counted as air, is kept beside it for comparison
+    raw = traces["legs/contact"][inside]
+    contact = stance(traces["legs/contact"], time)[inside]
     swing = traces["legs/swing"][inside]
     for j, leg in enumerate(LEGS):
         row[f"duty_{leg}"] = float(contact[:, j].mean())
         row[f"cpg_duty_{leg}"] = float(1.0 - swing[:, j].mean())
     row["duty_factor"] = float(contact.mean())
     row["flight_fraction"] = float((~contact.any(axis=1)).mean())
+    row["flight_fraction_raw"] = float((~raw.any(axis=1)).mean())
     row["lag1"] = _median([s.lag1 for s in mine])
     row["lag2"] = _median([s.lag2 for s in mine])
     row["rf_phase"] = _median([s.rf_phase for s in mine])
