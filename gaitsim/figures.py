@@ -13,6 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from gaitsim.analysis.footfalls import stance  # noqa: E402
 from gaitsim.analysis.gaits import GAITS  # noqa: E402
 
 # Paper's footfall row order (Fig. 3): LF, LH, RF, RH; columns of the data are LF, RF, LH, RH.
@@ -32,6 +33,9 @@ def save(fig, path: Path, formats=("png", "svg")) -> list[Path]:
 
 
 def _footfalls(ax, t, contact, t0, t1):
+    """Stance bars per foot and grey flight: the contact with its impact rebounds filled
+    (``footfalls.stance``), so the bars and the shading are the duty and flight the tables report."""
+    contact = stance(contact, t)
     sel = (t >= t0) & (t <= t1)
     for row, (leg, j) in enumerate(ROW_ORDER):
         c = contact[sel, j]
