@@ -114,7 +114,7 @@ def ramp_figure(traces: dict, timeline: list[dict], title: str, path: Path) -> l
     if len(t):
         _footfalls(ax_c, t, traces["legs/contact"], t[0], t[-1])
     ax_p.plot(t, np.degrees(traces["body/pitch"]), color="k", lw=0.6)
-    ax_p.set_ylabel("pitch [deg]")
+    ax_p.set_ylabel("pitch [deg]\n(+ nose-down)")
     ax_p.set_xlabel("time [s]")
     fig.tight_layout()
     return save(fig, path)
