@@ -199,10 +199,17 @@ class Body:
 
     def standing_height(self, leg_length: float, leg_angle: float = 0.0, pitch: float = 0.0) -> float:
         """Torso height at which the lowest foot just touches flat ground, with every leg at
-        ``leg_angle`` from the vertical and the torso pitched by ``pitch`` (nose-down positive)."""
-        hx, _, hz = pb.getJointInfo(self.robot, self.hips[0], physicsClientId=self.client)[14]
-        # hips sit at (+-hx, hz) in the torso frame; pitching lowers the fore (p > 0) or hind hips
-        lowest_hip = -abs(hx * math.sin(pitch)) + hz * math.cos(pitch)
+        ``leg_angle`` from the vertical and the torso pitched by ``pitch`` (nose-down positive).
+
+        The episode passes the start's hip angle (``initial.hip``, measured from the torso) as
+        ``leg_angle``; with a pitched start the legs lean with the torso, so the feet begin
+        L (cos h - cos(h - p)) above the ground (0.6 mm for the main job's +-0.08 rad postures)
+        and drop onto it. Left so, to keep the main job's traces."""
+        # a hip at (x, z) in the torso frame sits at z cos(p) - x sin(p) once pitched by p: nose-down
+        # (p > 0) lowers the fore hips, nose-up the hind ones; with the centre of mass off the hips'
+        # midpoint (model.geometry.com_x) the fore and hind hips are at different |x|, so take each
+        hips = [pb.getJointInfo(self.robot, j, physicsClientId=self.client)[14] for j in self.hips]
+        lowest_hip = min(hz * math.cos(pitch) - hx * math.sin(pitch) for hx, _, hz in hips)
         return leg_length * math.cos(leg_angle) + self.foot_radius - lowest_hip
 
     def sense(self) -> Sensors:

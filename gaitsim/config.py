@@ -81,7 +81,8 @@ class SpeedPoint(_Strict):
 
     A point gives only the parameters that vary with speed; the others keep the values of the
     ``cpg`` and ``pd`` sections at every speed. Every point must give the same parameters.
-    A parameter given here shadows its ``cpg``/``pd`` key (e.g. ``pd.stance.hip_kp``).
+    A parameter given here shadows its ``cpg``/``pd`` key (e.g. ``pd.stance.hip_kp``); an override
+    of a shadowed key would change nothing and is refused (``config_from_dict``).
     """
 
     speed: float = Field(gt=0, description="target forward speed, m/s")
@@ -99,6 +100,10 @@ class SpeedPoint(_Strict):
 
 SPEED_PARAMETERS = ("s", "tr", "stance_hip_target", "stance_hip_kp", "stance_length_kp",
                     "swing_length_target", "swing_length_kp")
+# the cpg/pd key each speed parameter shadows when a speed_map gives it
+SHADOWED_KEY = {"s": "cpg.s", "tr": "cpg.tr", "stance_hip_target": "pd.stance.hip_target",
+                "stance_hip_kp": "pd.stance.hip_kp", "stance_length_kp": "pd.stance.length_kp",
+                "swing_length_target": "pd.swing.length_target", "swing_length_kp": "pd.swing.length_kp"}
 
 
 class SpeedRamp(_Strict):
@@ -183,8 +188,9 @@ class ModelConfig(_Strict):
 class InitialConfig(_Strict):
     height: Optional[float] = Field(None, gt=0, description="torso height at t=0, m (None = standing on stance legs)")
     vx: Optional[float] = Field(0.0, description="forward speed at t=0, m/s (None = the target speed at t=0)")
-    startup: float = Field(0.0, ge=0, description="the speed parameters move linearly from the slowest "
-                                                 "speed_map point to the target over this time, s")
+    startup: float = Field(0.0, ge=0, description="the target speed moves linearly from the slowest "
+                                                 "speed_map point's to the episode's over this time (the speed "
+                                                 "parameters follow it along the map), s")
     pitch: float = Field(0.0, description="torso pitch at t=0, rad (positive nose-down)")
     hip: float = Field(0.0, description="every leg's angle from the vertical at t=0, rad (positive forward); "
                                         "the lowest foot touches the ground")
@@ -617,6 +623,7 @@ def config_from_dict(data: dict, source: str = "<config>", base_dir: Path | None
         cfg = EpisodeConfig.model_validate(data)
     except ValidationError as err:
         raise ConfigError(_format_validation(err, source, root, overridden, bases)) from None
+    _refuse_shadowed(cfg, overridden)
     if cfg.model.urdf and base_dir is not None and not Path(cfg.model.urdf).is_absolute():
         cfg.model.urdf = str((base_dir / cfg.model.urdf).resolve())
     if cfg.model.urdf and not Path(cfg.model.urdf).is_file():
@@ -626,6 +633,18 @@ def config_from_dict(data: dict, source: str = "<config>", base_dir: Path | None
         what = "is a folder, expected a URDF file" if Path(cfg.model.urdf).is_dir() else "does not exist"
         raise ConfigError(f"{at}: key 'model.urdf': {cfg.model.urdf} {what}")
     return cfg
+
+
+def _refuse_shadowed(cfg: EpisodeConfig, overridden: dict[str, str]) -> None:
+    """An override of a cpg/pd key that the speed_map gives would change nothing: refuse it."""
+    given = set(cfg.speed_map[0].given()) if cfg.speed_map else set()
+    for param in given:
+        key = SHADOWED_KEY[param]
+        if key in overridden:
+            raise ConfigError(
+                f"--set {overridden[key]!r}: key '{key}' would have no effect: the speed_map gives '{param}' "
+                f"at each of its {len(cfg.speed_map)} points, which shadows '{key}'; set it per point "
+                f"(speed_map.N.{param}=VALUE, N = 0..{len(cfg.speed_map) - 1}) or give a speed_map without it")
 
 
 def load_raw(path: str | Path, _seen: tuple = (), _chain: list | None = None) -> tuple[dict, yaml.Node | None]:

@@ -18,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from gaitsim.model import Geometry, quadruped_urdf
-from quick import run_overrides  # studies/ is the script's folder, hence on sys.path
+from quick import HIP_ONLY_MAP, run_overrides  # studies/ is the script's folder, hence on sys.path
 
 GEOMETRY = {"hip_x": [0.12, 0.15, 0.18], "torso_length": [0.36, 0.50]}
 CONFIG = {"pd.stance.length_kp": [1500, 1970, 2500]}
@@ -53,7 +53,9 @@ def main() -> None:
         urdf.write_text(quadruped_urdf(g))
         for cvals in itertools.product(*CONFIG.values()):
             body = " ".join(f"{k}={v}" for k, v in zip(gkeys + ckeys, gvals + cvals))
-            base = [f"model.urdf={urdf}"] + [f"{k}={v}" for k, v in zip(ckeys, cvals)]
+            # on the speed path of its time (only the stance hip target and gain vary with speed), where
+            # pd.stance.length_kp acts at every speed; the shipped map gives it per point instead
+            base = [HIP_ONLY_MAP, f"model.urdf={urdf}"] + [f"{k}={v}" for k, v in zip(ckeys, cvals)]
             for v, s in itertools.product(SPEEDS, SEEDS):
                 jobs.append((body, base + [f"speed={v}", f"seed={s}", "duration=20"]))
     with get_context("spawn").Pool(2) as pool:

@@ -35,8 +35,8 @@ GRIDS = {   # (extra, k1) pairs, k2, seeds, target speeds
 
 def leg_overrides(extra: float) -> list[str]:
     """The body and length targets of a leg ``extra`` m longer in its fixed part."""
-    return ([f"model.geometry.upper_length={0.04 + extra:.4f}", f"pd.stance.length_target={0.19 + extra:.4f}",
-             f"pd.swing.length_target={0.117 + extra:.4f}"]
+    # the swing length target is a speed parameter: the map's points carry it (pd.swing.length_target is shadowed)
+    return ([f"model.geometry.upper_length={0.04 + extra:.4f}", f"pd.stance.length_target={0.19 + extra:.4f}"]
             + [f"speed_map.{i}.swing_length_target={v + extra:.4f}" for i, v in enumerate(SWING)])
 
 

@@ -1,6 +1,6 @@
 """Tuning helper: run a list of override sets in parallel and print summary rows.
 
-    python studies/quick.py 'speed=1.1 feedback.k2=0' 'pd.stance.hip_target=-0.6'
+    python studies/quick.py 'speed=1.1 feedback.k2=0' 'speed=1.08 speed_map.3.stance_hip_target=-0.6'
     python studies/quick.py '@hip-only-map speed=2.72 cpg.s=1.5'   # on the earlier speed path
 """
 from __future__ import annotations

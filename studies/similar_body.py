@@ -33,7 +33,20 @@ LENGTHS = ["torso_length", "torso_width", "torso_height", "hip_x", "upper_length
 
 
 def scaled_overrides(scale: float) -> list[str]:
-    """The override set that makes configs/model.yaml the body ``scale`` times as large."""
+    """The override set that makes configs/model.yaml the body ``scale`` times as large.
+
+    The cpg/pd keys the speed map gives (and so shadows) are left out: the map's scaled points
+    set them, and gaitsim refuses an override that would change nothing. ``scaled_model`` scales
+    them too, so that the written file is consistent throughout."""
+    import yaml
+
+    from gaitsim.config import SHADOWED_KEY
+    cfg = yaml.safe_load(MODEL.read_text())
+    shadowed = {SHADOWED_KEY[k] for k in cfg["speed_map"][0] if k in SHADOWED_KEY}
+    return [o for o in _every_scaled_value(scale) if o.split("=")[0] not in shadowed]
+
+
+def _every_scaled_value(scale: float) -> list[str]:
     import yaml
 
     from gaitsim.model import Geometry
@@ -65,10 +78,10 @@ def _round(v: float) -> float:
 
 
 def scaled_model(scale: float) -> dict:
-    """configs/model.yaml as a dict, made ``scale`` times as large (the same keys as scaled_overrides)."""
+    """configs/model.yaml as a dict, made ``scale`` times as large (scaled_overrides and the shadowed keys)."""
     import yaml
     cfg = yaml.safe_load(MODEL.read_text())
-    for o in scaled_overrides(scale):
+    for o in _every_scaled_value(scale):
         key, value = o.split("=")
         *path, last = key.split(".")
         d = cfg

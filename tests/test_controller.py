@@ -1,4 +1,6 @@
 """The control law, driven with fake sensors (no physics engine)."""
+import pytest
+
 from gaitsim.config import config_from_dict
 from gaitsim.controller import ControllerState, Sensors, control_params, control_step
 from gaitsim.cpg import CPGState
@@ -61,7 +63,7 @@ def test_speed_map_interpolates():
 
 
 def test_every_speed_parameter_reaches_the_controller():
-    """With the shipped model, a key the speed_map does not give still acts; one it gives is shadowed."""
+    """With the shipped model, a key the speed_map does not give still acts; one it gives is refused."""
     from gaitsim.config import load_config
     from tests.conftest import ROOT
     model = ROOT / "configs" / "model.yaml"
@@ -70,10 +72,15 @@ def test_every_speed_parameter_reaches_the_controller():
                        ("feedback.k2=0.01", "k2"), ("feedback.k1=2", "k1")]:
         p = control_params(load_config(model, ["speed=1.0", key]), 1.0)
         assert getattr(p, field) != getattr(base, field), key
-    for key, field in [("pd.stance.hip_kp=99", "st_hip_kp"), ("cpg.s=2.0", "s"),
-                       ("pd.stance.length_kp=1800", "st_len_kp"), ("pd.swing.length_target=0.1", "sw_len")]:
-        shadowed = control_params(load_config(model, ["speed=1.0", key]), 1.0)
-        assert getattr(shadowed, field) == getattr(base, field), key  # the speed_map gives it
+    from gaitsim.config import ConfigError
+    for key in ("pd.stance.hip_kp=99", "cpg.s=2.0", "pd.stance.length_kp=1800", "pd.swing.length_target=0.1",
+                "pd.stance.hip_target=-0.6"):
+        # the speed_map gives it, so the override would change nothing: refused, naming the per-point key
+        with pytest.raises(ConfigError, match=r"would have no effect.*speed_map\.N\."):
+            load_config(model, ["speed=1.0", key])
+    # per point it acts
+    p = control_params(load_config(model, ["speed=1.08", "speed_map.3.stance_hip_kp=99"]), 1.08)
+    assert p.st_hip_kp == 99
 
 
 def test_shipped_speed_path_changes_the_top_only():

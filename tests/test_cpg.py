@@ -5,10 +5,14 @@ import pytest
 from gaitsim.analysis.events import rising_edges, wrap
 from gaitsim.config import CPGConfig
 from gaitsim.cpg import CPGWeights, cpg_step, initial_state
+from tests.conftest import ROOT
 
 
-def simulate(seed=0, seconds=20.0, dt=0.001):
-    c = CPGConfig()
+SHIPPED = ROOT / "configs" / "model.yaml"
+
+
+def simulate(seed=0, seconds=20.0, dt=0.001, c=None):
+    c = c or CPGConfig()
     w = CPGWeights(c.ta, c.beta, c.a, c.b, c.c)
     st = initial_state(seed, c.init_noise)
     zero = (0.0,) * 4
@@ -19,14 +23,23 @@ def simulate(seed=0, seconds=20.0, dt=0.001):
     return np.arange(len(yf)) * dt, np.array(yf)
 
 
+def _shipped_cpg() -> CPGConfig:
+    import yaml
+    return CPGConfig(**yaml.safe_load(SHIPPED.read_text())["cpg"])
+
+
+# (network, expected period at 0.5 ms): the recovered weights (a = -0.3; model-notes.md: about
+# 1.7 s) and the shipped ones (a = -0.4, configs/model.yaml), measured 1.6935 s and 1.828 s
 @pytest.mark.parametrize("seed", [0, 1, 2])
-def test_isolated_network_oscillates_in_trot(seed):
-    t, yf = simulate(seed)
+@pytest.mark.parametrize("network, expected", [("recovered", 1.69), ("shipped", 1.83)])
+def test_isolated_network_oscillates_in_trot(seed, network, expected):
+    c = CPGConfig() if network == "recovered" else _shipped_cpg()
+    t, yf = simulate(seed, dt=0.0005, c=c)
     on = rising_edges(yf > 0, t)
     on = [o[o > 10.0] for o in on]  # after settling
     assert all(len(o) >= 4 for o in on), "no sustained oscillation"
     period = np.median(np.diff(on[0]))
-    assert 1.2 < period < 2.2  # about 1.7 s per model-notes.md
+    assert period == pytest.approx(expected, abs=0.01)
     lf, rf, lh, rh = (o[: min(map(len, on))] for o in on)
     assert np.all(np.abs(wrap((rh - lf) / period)) < 0.05)      # diagonal in phase
     assert np.all(np.abs(wrap((lh - rf) / period)) < 0.05)

@@ -164,6 +164,23 @@ def test_set_reaches_one_speed_map_point():
     assert data["speed_map"][0]["s"] == 1.5, "the caller's mapping is left alone"
 
 
+def test_an_override_the_speed_map_shadows_exits_2_and_writes_nothing(tmp_path, monkeypatch):
+    """`--set cpg.s=2.0` on a model whose speed map gives s would run unchanged: refused, with the
+    per-point key to use; in a sweep grid the same, naming the file and line."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "m.yaml").write_text("duration: 1\nspeed: 1.0\nspeed_map:\n  - {speed: 0.5, s: 1.5}\n"
+                                     "  - {speed: 1.5, s: 2.0}\n")
+    code, lines, files = invoke(["run", "m.yaml", "--set", "cpg.s=1.8", "--out", "o.h5"], tmp_path)
+    assert code == 2 and len(lines) == 1 and "o.h5" not in files
+    assert "'cpg.s' would have no effect" in lines[0] and "speed_map.N.s=VALUE, N = 0..1" in lines[0]
+    (tmp_path / "sw.yaml").write_text("base: m.yaml\nsweep:\n  - grid:\n      cpg.s: [1.5, 2.0]\n")
+    code, lines, files = invoke(["sweep", "sw.yaml", "--out", "out"], tmp_path)
+    assert code == 2 and "sw.yaml:4: key 'cpg.s' would have no effect" in " ".join(lines)
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").glob("*.h5"))
+    # without a speed map the same key acts
+    assert config_from_dict({}, overrides=["cpg.s=1.8"]).cpg.s == 1.8
+
+
 @pytest.mark.parametrize("key, expected", [
     ("feedbak.k2", "feedback.k2"), ("feedback.kk2", "feedback.k2"), ("physics.timestpe", "physics.timestep"),
     ("pd.stnce.hip_kp", "pd.stance.hip_kp"), ("feedbak", "feedback"), ("k2", "feedback.k2"),

@@ -96,3 +96,17 @@ def test_urdf_with_wrong_mass_is_rejected(tmp_path):
     bad.write_text(quadruped_urdf(Geometry(torso_mass=5.0)))
     with pytest.raises(ConfigError, match="total mass"):
         Body(config_from_dict({"model": {"urdf": str(bad)}}))
+
+
+@pytest.mark.parametrize("com_x, pitch", [(0.0, 0.1), (0.0, -0.1), (0.03, -0.1), (0.03, 0.1), (-0.03, -0.1)])
+def test_standing_height_puts_the_lowest_foot_on_the_ground(com_x, pitch):
+    """With the torso pitched and its centre of mass off the hips' midpoint (fore and hind hips at
+    different |x|), no foot starts inside the ground and the lowest is within a millimetre of it (the
+    legs, at hip angle 0, lean with the torso: L (1 - cos p) = 0.75 mm at 0.1 rad, see standing_height)."""
+    cfg = _cfg(model={"geometry": {"com_x": com_x}})
+    with Body(cfg) as body:
+        body.reset(body.standing_height(0.15, 0.0, pitch), pitch, 0.0, 0.0, 0.15)
+        c = body.client
+        lows = [pb.getLinkState(body.robot, f, computeForwardKinematics=1, physicsClientId=c)[4][2]
+                - body.foot_radius for f in body.feet]
+        assert -1e-6 < min(lows) < 0.15 * (1 - math.cos(pitch)) + 1e-6, lows
