@@ -7,7 +7,7 @@ the strides the swing onsets cut, with the same 0.05 threshold):
 
 - **touchdowns**: a foot's contact starting after it was off the ground for at least
   ``MIN_AIR`` s. Rigid contacts bounce on impact: in the reproduction's episodes airs shorter
-  than 60 ms are bounces, swings keep a foot up 90-200 ms, and no air lasts 80-90 ms
+  than 72 ms are bounces, swings keep a foot up 102-190 ms, and no air lasts between
   (docs/analysis.md).
 - **footfall order** of a stride: the phases at which the other three feet land between an LF
   touchdown and the next, read as a cycle from LF (as the paper writes its swing orders); feet
