@@ -1,0 +1,53 @@
+"""Flight in the medium-speed trot (docs/reproduction.md, section 6, gap 7; summary row 2b).
+
+The paper's trot at 1.1 m/s has flight phases (Fig. 3c caption); the shipped model's k2 = 0.07
+trot at 1.03 m/s has none (duty 0.56). One speed parameter of the 1.08 m/s point moved at a time
+(and the swing leg gain, held at every speed), k2 = 0.07 seeds 0-3 and k2 = 0 seed 0, 20 s each:
+
+    python studies/trot_flight.py [--csv F]      # 35 episodes, about 1 min on 2 cores
+"""
+from __future__ import annotations
+
+import argparse
+from multiprocessing import get_context
+
+import pandas as pd
+
+from quick import run_overrides  # studies/ is the script's folder, hence on sys.path
+
+VARIANTS = {
+    "shipped": [],
+    "stance leg 2500": ["speed_map.3.stance_length_kp=2500"],
+    "stance leg 3500": ["speed_map.3.stance_length_kp=3500"],
+    "swing leg kp 3000": ["pd.swing.length_kp=3000"],
+    "stance hip kp 12": ["speed_map.3.stance_hip_kp=12"],
+    "s 2.0": ["speed_map.3.s=2.0"],
+    "s 2.5": ["speed_map.3.s=2.5"],
+}
+
+
+def one(job: tuple[str, float, int]) -> dict:
+    name, k2, seed = job
+    row = run_overrides(VARIANTS[name] + [f"feedback.k2={k2}", "speed=1.08", f"seed={seed}", "duration=20"])
+    row.update(variant=name, k2=k2, seed=seed)
+    return row
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--csv")
+    args = ap.parse_args()
+    jobs = [(v, 0.07, s) for v in VARIANTS for s in range(4)] + [(v, 0.0, 0) for v in VARIANTS]
+    with get_context("spawn").Pool(2) as pool:
+        df = pd.DataFrame(pool.map(one, jobs, chunksize=2))
+    if args.csv:
+        df.to_csv(args.csv, index=False)
+    g = df.groupby(["variant", "k2"], sort=False).agg(
+        gaits=("gait", " ".join), speed=("speed", "median"), duty=("duty_factor", "median"),
+        flight=("flight_fraction", "median"), stride=("stride_period", "median"))
+    with pd.option_context("display.width", 200):
+        print(g.round(3).to_string())
+
+
+if __name__ == "__main__":
+    main()
