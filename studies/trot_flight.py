@@ -4,7 +4,11 @@ The paper's trot at 1.1 m/s has flight phases (Fig. 3c caption); the shipped mod
 trot at 1.03 m/s has none (duty 0.56). One speed parameter of the 1.08 m/s point moved at a time
 (and the swing leg gain, held at every speed), k2 = 0.07 seeds 0-3 and k2 = 0 seed 0, 20 s each:
 
-    python studies/trot_flight.py [--csv F]      # 35 episodes, about 1 min on 2 cores
+    python studies/trot_flight.py [one] [--csv F]   # 35 episodes, about 1 min on 2 cores
+    python studies/trot_flight.py with_hip          # stance leg 2000/2500 N/m x stance hip target
+                                                    # -0.55/-0.75/-0.95 rad x gain 7/9 N m/rad at the
+                                                    # 1.08 m/s point, k2 = 0.07 seeds 0-1 and k2 = 0
+                                                    # seed 0: 36 episodes, about 1 min
 """
 from __future__ import annotations
 
@@ -15,7 +19,7 @@ import pandas as pd
 
 from quick import run_overrides  # studies/ is the script's folder, hence on sys.path
 
-VARIANTS = {
+ONE_AT_A_TIME = {
     "shipped": [],
     "stance leg 2500": ["speed_map.3.stance_length_kp=2500"],
     "stance leg 3500": ["speed_map.3.stance_length_kp=3500"],
@@ -26,25 +30,36 @@ VARIANTS = {
 }
 
 
-def one(job: tuple[str, float, int]) -> dict:
-    name, k2, seed = job
-    row = run_overrides(VARIANTS[name] + [f"feedback.k2={k2}", "speed=1.08", f"seed={seed}", "duration=20"])
+WITH_HIP = {f"stance leg {kp}, hip {tgt} / {hkp}": [f"speed_map.3.stance_length_kp={kp}",
+                                                    f"speed_map.3.stance_hip_target={tgt}",
+                                                    f"speed_map.3.stance_hip_kp={hkp}"]
+            for kp in (2000, 2500) for tgt in (-0.55, -0.75, -0.95) for hkp in (7.0, 9.0)}
+GRIDS = {"one": (ONE_AT_A_TIME, range(4)), "with_hip": (WITH_HIP, range(2))}
+
+
+def one(job: tuple[list[str], str, float, int]) -> dict:
+    overrides, name, k2, seed = job
+    row = run_overrides(overrides + [f"feedback.k2={k2}", "speed=1.08", f"seed={seed}", "duration=20"])
     row.update(variant=name, k2=k2, seed=seed)
     return row
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("grid", nargs="?", default="one", choices=sorted(GRIDS))
     ap.add_argument("--csv")
     args = ap.parse_args()
-    jobs = [(v, 0.07, s) for v in VARIANTS for s in range(4)] + [(v, 0.0, 0) for v in VARIANTS]
+    variants, seeds = GRIDS[args.grid]
+    jobs = ([(ov, v, 0.07, s) for v, ov in variants.items() for s in seeds]
+            + [(ov, v, 0.0, 0) for v, ov in variants.items()])
     with get_context("spawn").Pool(2) as pool:
         df = pd.DataFrame(pool.map(one, jobs, chunksize=2))
     if args.csv:
         df.to_csv(args.csv, index=False)
     g = df.groupby(["variant", "k2"], sort=False).agg(
         gaits=("gait", " ".join), speed=("speed", "median"), duty=("duty_factor", "median"),
-        flight=("flight_fraction", "median"), stride=("stride_period", "median"))
+        flight=("flight_fraction", "median"), stride=("stride_period", "median"),
+        pitch_mean=("pitch_mean", "median"), lag1=("lag1", "median"), lag2=("lag2", "median"))
     with pd.option_context("display.width", 200):
         print(g.round(3).to_string())
 
