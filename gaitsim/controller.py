@@ -8,9 +8,10 @@ Nothing here knows about gaits: every leg runs the same law with the same number
 """
 from __future__ import annotations
 
+from operator import attrgetter
 from typing import NamedTuple
 
-from gaitsim.config import SPEED_PARAMETERS, EpisodeConfig
+from gaitsim.config import SHADOWED_KEY, EpisodeConfig
 from gaitsim.cpg import CPGState, CPGWeights, cpg_step, initial_state
 
 
@@ -70,10 +71,7 @@ class ControlParams(NamedTuple):
 def speed_parameters(cfg: EpisodeConfig, speed: float) -> dict[str, float]:
     """The seven speed parameters at ``speed``: those the speed_map gives, linear in speed between
     its points (held beyond its ends); the rest from the ``cpg`` and ``pd`` sections."""
-    out = {"s": cfg.cpg.s, "tr": cfg.cpg.tr,
-           "stance_hip_target": cfg.pd.stance.hip_target, "stance_hip_kp": cfg.pd.stance.hip_kp,
-           "stance_length_kp": cfg.pd.stance.length_kp,
-           "swing_length_target": cfg.pd.swing.length_target, "swing_length_kp": cfg.pd.swing.length_kp}
+    out = {k: attrgetter(key)(cfg) for k, key in SHADOWED_KEY.items()}   # the cpg/pd value of each
     pts = cfg.speed_map
     if not pts:
         return out

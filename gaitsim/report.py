@@ -24,7 +24,7 @@ from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
                                      timeline_runs)
-from gaitsim.analysis.table import cells_with_their_gait, obeys_rule, rule_share, tilt_table_markdown
+from gaitsim.analysis.table import cells_with_their_gait, rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
 
@@ -207,9 +207,7 @@ def lean_section(lean: pd.DataFrame) -> str:
         gaits = ", ".join(f"{g} x{n}" for g, n in names.value_counts().items())
         if len(fine) < len(e):
             gaits += f", {len(e) - len(fine)} not ok"
-        steady = fine[fine.steady.astype(bool)]
-        steady = steady[steady.tilt_pair1.isin(STATES) & steady.tilt_pair2.isin(STATES)]  # as table.rule_share
-        own = f"{int(obeys_rule(steady).sum())}/{len(steady)}" if k2 > 0 else "- (no feedback)"
+        own = "{}/{}".format(*rule_share(e)) if k2 > 0 else "- (no feedback)"
         lines.append(f"| {v:g} | {f:+g} | {k2:g} | {len(e)} | {gaits} | {own} "
                      f"| {_fmt(np.degrees(fine.pitch_mean.mean()))} | {_fmt(fine.speed.min())}-{_fmt(fine.speed.max())} |")
     table = tilt_table_markdown(lean) if (lean.k2 > 0).any() else "(no k2 > 0 episodes)\n"
@@ -430,7 +428,6 @@ def build_report(name: str, out: str | Path) -> Path:
 def build_gait_map(out: str | Path) -> Path:
     """summary.csv and fig_gait_map (gait over target speed x k2) of a gait-map sweep."""
     from gaitsim import figures
-    from gaitsim.analysis.summary import classify_file
 
     out = Path(out)
     rows = []

@@ -40,20 +40,6 @@ FOOTFALL_ORDER = {
 }
 
 
-def touchdowns(contact: np.ndarray, time: np.ndarray, min_air: float = MIN_AIR) -> list[np.ndarray]:
-    """Per leg: the times a foot lands after at least ``min_air`` s off the ground."""
-    c = np.asarray(contact, dtype=bool)
-    out = []
-    for j in range(c.shape[1]):
-        on = np.flatnonzero(~c[:-1, j] & c[1:, j]) + 1
-        off = np.flatnonzero(c[:-1, j] & ~c[1:, j]) + 1
-        last_off = np.searchsorted(off, on) - 1          # the lift-off before each contact, -1 if none
-        ok = last_off >= 0
-        land = on[ok]
-        out.append(time[land][time[land] - time[off[last_off[ok]]] >= min_air].astype(float))
-    return out
-
-
 def stance(contact: np.ndarray, time: np.ndarray, min_air: float = MIN_AIR) -> np.ndarray:
     """Per leg, the foot contact with its impact bounces filled: True while on the ground.
 
@@ -73,6 +59,19 @@ def stance(contact: np.ndarray, time: np.ndarray, min_air: float = MIN_AIR) -> n
             if t[b] - t[a] < min_air:
                 c[a:b, j] = True
     return c
+
+
+def touchdowns(contact: np.ndarray, time: np.ndarray, min_air: float = MIN_AIR) -> list[np.ndarray]:
+    """Per leg: the times a foot lands after at least ``min_air`` s off the ground: the starts of
+    its ``stance`` (rebounds filled), but not one that only ends an air the record began in."""
+    s = stance(contact, time, min_air)
+    out = []
+    for j in range(s.shape[1]):
+        on = np.flatnonzero(~s[:-1, j] & s[1:, j]) + 1
+        if len(on) and not s[0, j]:
+            on = on[1:]   # no lift-off before it
+        out.append(np.asarray(time)[on].astype(float))
+    return out
 
 
 def order_string(offsets: dict[str, float], together: float) -> str:
