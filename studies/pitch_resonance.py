@@ -6,6 +6,7 @@
     python studies/pitch_resonance.py k2      [--csv F]   # hips +-0.18 m with k2 = 0.03 / 0.05
     python studies/pitch_resonance.py wide_k2 [--csv F]   # hips +-0.24 m with k2 = 0.05 / 0.07
     python studies/pitch_resonance.py weak_k2 [--csv F]   # hips +-0.18 m, 10 N s/m, k2 = 0.01 / 0.02
+    python studies/pitch_resonance.py filtered [--csv F]  # hips +-0.18 m, 10 N s/m, k2 = 0.07, load low-passed
 
 Hypothesis (docs/reproduction.md, section 6, gap 1): with little pitch damping (hip PD from the
 vertical, a bouncy stance leg) the body's pitch mode is excited parametrically by the twice-per-
@@ -36,18 +37,24 @@ GRIDS = {
     # the widest hips lock more gently at k2 = 0 (1x 0.7 deg at 1.5 and 2.7 m/s): do they carry k2?
     "wide_k2": list(itertools.product([0.24], [10], ["vertical"], [0.05, 0.07], [0, 1])),
 }
+# The Fig. 2 body falls with k2 = 0.07 at 1.4-2.7 m/s: does a slower load signal (a first-order
+# low-pass, feedback.load_filter_tau; a receptor or a Webots touch sensor need not pass 10-70 ms
+# rebounds) carry it? Hips +-0.18 m, 10 N s/m, k2 = 0.07, seeds 0-1, tau 20 / 50 ms.
+FILTERED = list(itertools.product([0.18], [10], ["vertical"], [0.07], [0, 1], [0.02, 0.05]))
+GRIDS["filtered"] = FILTERED
 
 
 def one(job: dict) -> dict:
     row = run_overrides([f"model.geometry.hip_x={job['hip_x']}", f"pd.hip_reference={job['ref']}",
                          f"pd.stance.length_kd={job['kd']}", f"feedback.k2={job['k2']}",
-                         f"speed={job['target']}", f"seed={job['seed']}", "duration=20"])
+                         f"speed={job['target']}", f"seed={job['seed']}", "duration=20",
+                         f"feedback.load_filter_tau={job.get('tau', 0.0)}"])
     row.update(job)
     return row
 
 
 if __name__ == "__main__":
     args = study_args(GRIDS)
-    jobs = [dict(hip_x=h, kd=kd, ref=ref, k2=k2, seed=seed, target=t)
-            for h, kd, ref, k2, seed in GRIDS[args.grid] for t in (GAIT_SPEEDS if k2 else SPEEDS)]
-    run_study(one, jobs, ["hip_x", "kd", "ref", "k2", "target"], args.csv)
+    jobs = [dict(hip_x=h, kd=kd, ref=ref, k2=k2, seed=seed, target=t, tau=(rest or (0.0,))[0])
+            for h, kd, ref, k2, seed, *rest in GRIDS[args.grid] for t in (GAIT_SPEEDS if k2 else SPEEDS)]
+    run_study(one, jobs, ["hip_x", "kd", "ref", "k2", "tau", "target"], args.csv)
