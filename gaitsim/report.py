@@ -21,6 +21,7 @@ import pandas as pd
 from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, episode_footfalls, footfall_gait
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
+from gaitsim.analysis.handover import RELATIONS, pair_handovers
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
                                      timeline_runs)
@@ -62,6 +63,7 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
             windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
             chosen = windows.get(a.late_stance) or stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
             feet = episode_footfalls(traces, st, a.level_threshold)
+            hands = pair_handovers(traces, st)
             for i, (s_, tl) in enumerate(zip(st, chosen)):
                 row = {"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
                        "footfall_gait": footfall_gait(feet[i][0]), "steady_strides": a.steady_strides,
@@ -69,7 +71,9 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
                        "episode_gait": s.get("gait"), "episode_steady": bool(s.get("steady")),
                        "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
                        "pitch_pair1": tl[2], "pitch_pair2": tl[3],
-                       "load_diff_pair1": tl[4], "load_diff_pair2": tl[5]}
+                       "load_diff_pair1": tl[4], "load_diff_pair2": tl[5], "period": s_.period}
+                for pair, (first, rel, delay) in hands[i].items():
+                    row.update({f"first_{pair}": first, f"handover_{pair}": rel, f"handover_delay_{pair}": delay})
                 for w, rows_w in windows.items():
                     row.update({f"pitch_pair1_w{w}": rows_w[i][2], f"pitch_pair2_w{w}": rows_w[i][3],
                                 f"load_diff_pair1_w{w}": rows_w[i][4], f"load_diff_pair2_w{w}": rows_w[i][5]})
@@ -119,6 +123,33 @@ def window_sensitivity(st: pd.DataFrame) -> str:
                 agree = ((d._lag.to_numpy() > 0) == (col < 0))[ok]
                 cells.append(f"{100 * agree.mean():.0f}%" if ok.any() else "-")
         lines.append(f"| {g} | {len(d)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def handover_table(st: pd.DataFrame) -> str:
+    """Per gait: which leg of a split pair lifts first, and which foot landed last before it.
+
+    Over the split pair-strides (|lag| at or above the level threshold) of steady episodes that
+    carry the gait's label, as ``window_sensitivity``; the last row uses every stride. The delay is
+    the median time from that touchdown to the lift-off (the swing onset), in s and in strides."""
+    if st.empty or "handover_pair1" not in st.columns:
+        return "(no strides)\n"
+    every, cut = st, _split_cut(st)
+    st = st[st.episode_steady & (st.gait == st.episode_gait)]
+    lines = ["| gait | split pair-strides | fore leg first | last touchdown before the first lift-off: "
+             + " / ".join(RELATIONS) + " (the pair's partner) | its median lead [s] | [stride] |", "|---|---|---|---|---|---|"]
+    for g in list(GAITS) + ["all"]:
+        d = every if g == "all" else st[st.gait == g]
+        parts = [pd.DataFrame({"first": d[f"first_{p}"], "rel": d[f"handover_{p}"],
+                               "delay": d[f"handover_delay_{p}"], "period": d["period"]})[
+                     np.isfinite(d[lag]) & (d[lag].abs() >= cut)] for p, lag in (("pair1", "lag1"), ("pair2", "lag2"))]
+        x = pd.concat(parts)
+        x = x[x.rel.isin(RELATIONS)]
+        if x.empty:
+            continue
+        shares = " / ".join(f"{100 * (x.rel == r).mean():.0f}%" for r in RELATIONS)
+        lines.append(f"| {g} | {len(x)} | {100 * (x['first'] == 'fore').mean():.0f}% | {shares} | "
+                     f"{x.delay.median():.3f} | {(x.delay / x.period).median():.2f} |")
     return "\n".join(lines) + "\n"
 
 
@@ -375,11 +406,17 @@ def build_report(name: str, out: str | Path) -> Path:
     table_st = stride_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     sens = window_sensitivity(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     thr = threshold_sensitivity(st[st.k2 > 0], fb) if not st.empty else "(no strides)\n"
+    hand = handover_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
                                        cells +
                                        "\n## Strides\n\n" + table_st +
                                        "\n## Which window of the stance explains the lag\n\n" + sens +
+                                       "\n## What a split pair's first lift-off follows\n\n"
+                                       "The foot that landed last before the earlier swing onset of a split "
+                                       "pair, seen from the leg that lifts (docs/analysis.md): a landing foot "
+                                       "takes load from the others, a source of the pair's load difference "
+                                       "besides the body tilt.\n\n" + hand +
                                        "\n## The tilt threshold (sensitivity; the tables above use the "
                                        "configured one)\n\n" + thr)
     stats = gait_stats(df)

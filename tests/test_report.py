@@ -31,6 +31,8 @@ def test_tiny_paper_sweep_builds_the_report(tmp_path):
         assert (out / name).stat().st_size > 0, name
     table = (out / "tilt_table.md").read_text()
     assert "rule:" in table
+    hand = table.split("## What a split pair's first lift-off follows")[1].split("\n## ")[0]
+    assert "| all |" in hand, hand   # the 0.25 m/s k2 > 0 episode has split pairs
     # the threshold-sensitivity row at the configured threshold (0.005 rad) repeats the episode share
     share = table.split("predicts from the measured tilts: ")[1].split(";")[0]  # 'k/n (p%', before the interval
     assert "Wilson interval" in table
