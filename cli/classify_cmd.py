@@ -22,7 +22,7 @@ def classify(
     fmt: str = typer.Option("table", "--format", help="table | csv | json"),
     timeline: bool = typer.Option(False, "--timeline", help="gait stride by stride (for ramps)"),
     table_out: Optional[Path] = typer.Option(None, "--table", help="also write the 3x3 tilt table (Markdown)"),
-    warmup: Optional[float] = typer.Option(None, help="override the warm-up discarded, s"),
+    warmup: Optional[float] = typer.Option(None, help="override the warm-up discarded, s (not with --timeline)"),
 ) -> None:
     """Name the gait of each episode (and, with --timeline, of each stride)."""
     import pandas as pd
@@ -34,6 +34,14 @@ def classify(
 
     if fmt not in ("table", "csv", "json"):
         fail(f"--format {fmt!r}: expected table, csv or json")
+    if warmup is not None and not warmup >= 0:
+        fail(f"--warmup {warmup:g}: expected a time >= 0 s")
+    if timeline and warmup is not None:
+        fail("--warmup does not apply to --timeline: a timeline starts after the start-up (initial.startup)")
+    if table_out is not None:
+        if timeline:
+            fail("--table writes the 3x3 table of whole episodes; it cannot be combined with --timeline")
+        _check_table_path(table_out)
     files, sweeps = [], []
     for p in paths:
         if p.is_dir() and (p / "manifest.csv").exists():
@@ -63,10 +71,11 @@ def classify(
             if timeline:
                 traces, attrs = read_episode(path)
                 a = _analysis_config(attrs)
-                if warmup is not None:
-                    a.warmup = warmup
-                for r in gait_timeline(traces, attrs, a):
-                    rows.append({"file": str(path), **r})
+                tl = gait_timeline(traces, attrs, a)
+                if not tl:
+                    warn(f"{path}: no whole stride after the start-up (the episode ended at "
+                         f"{float(attrs.get('end_time', float('nan'))):g} s)")
+                rows += [{"file": str(path), **r} for r in tl]
             else:
                 a = None
                 if warmup is not None:
@@ -74,6 +83,7 @@ def classify(
                     a = _analysis_config(attrs)
                     a.warmup = warmup
                 rows.append(classify_file(path, a))
+                _warn_if_nothing_left(path, rows[-1], warmup)
         except EpisodeFileError as exc:
             warn(f"skipped {exc}")
             skipped += 1
@@ -90,11 +100,17 @@ def classify(
             cols = list(df.columns)
         else:
             lead = ["episode"] + swept_keys if sweep_rows else []
-            rest = [f"measured_{c}" if f"measured_{c}" in df.columns else c for c in COLUMNS if c not in lead]
+            # a swept key shadows the summary figure of that name (sweeping speed: measured_speed)
+            rest = [f"measured_{c}" if f"measured_{c}" in df.columns else c for c in COLUMNS]
+            rest = [c for c in rest if c not in lead]
             cols = [c for c in dict.fromkeys(lead + rest) if c in df.columns]
         typer.echo(df[cols].to_string(index=False, float_format=lambda v: f"{v:.3f}"))
-    if table_out is not None and not timeline and not df.empty:
-        table_out.write_text(tilt_table_markdown(_steady_filled(df)))
+    if table_out is not None and not df.empty:
+        from gaitsim.sweep import _atomic_write_text
+        try:
+            _atomic_write_text(table_out, tilt_table_markdown(_steady_filled(df)))
+        except OSError as exc:
+            fail(f"--table {table_out}: {exc.strerror or exc}; not written", EXIT_FAILED)
         typer.echo(f"wrote {table_out}")
     n_files = len(files) + sum(len(d) for d in sweep_rows)
     if skipped:
@@ -102,6 +118,26 @@ def classify(
         raise typer.Exit(EXIT_FAILED)
     if not n_files:
         fail("no episode files found")
+
+
+def _check_table_path(out: Path) -> None:
+    """Refuse, before any work, a --table that is a folder or cannot be created; make its folder."""
+    if out.is_dir():
+        fail(f"--table {out}: is a folder, expected a file name such as {out / 'tilt_table.md'}")
+    blocker = next((p for p in [out.parent, *out.parent.parents] if p.exists()), None)
+    if blocker is not None and not blocker.is_dir():
+        fail(f"--table {out}: cannot create folder {out.parent}: {blocker} is a file")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        fail(f"--table {out}: cannot create folder {out.parent} ({exc.strerror or exc})")
+
+
+def _warn_if_nothing_left(path: Path, row: dict, warmup: Optional[float]) -> None:
+    """An episode with no stride after the warm-up is named 'none'; say why when the warm-up is the cause."""
+    end = row.get("end_time")
+    if not row.get("strides") and warmup is not None and isinstance(end, float) and end <= warmup:
+        warn(f"{path}: --warmup {warmup:g} s is not shorter than the episode ({end:g} s): nothing left to classify")
 
 
 def _steady_filled(df):

@@ -103,7 +103,14 @@ def _print_summary(row: dict, out: Path, result) -> None:
     elif result.reason:
         status += f" {result.reason}"
     typer.echo(f"status        {status}")
-    typer.echo(f"speed         {f('speed')} m/s (target {f('speed_target')})")
+    from gaitsim.analysis.summary import _analysis_config
+    warmup = _analysis_config(result.attrs()).warmup
+    if result.end_time <= warmup:
+        typer.echo(f"note          the episode ended before the analysis warm-up ({warmup:g} s): nothing to classify")
+    target = f('speed_target')
+    if target in ("-", "nan"):   # nothing after the warm-up: say what was asked for instead
+        target = f"{result.config.speed} as configured"
+    typer.echo(f"speed         {f('speed')} m/s (target {target})")
     typer.echo(f"stride        {f('stride_period')} s  ({f('stride_frequency')} Hz, {f('strides', '{}')} strides)")
     typer.echo(f"duty factor   {duty}  flight {f('flight_fraction', '{:.2f}')}")
     typer.echo(f"lags          pair1 (RF/LH) {f('lag1')}  pair2 (LF/RH) {f('lag2')}  RF onset phase in the LF stride {f('rf_phase')}")

@@ -23,11 +23,12 @@ def sweep(
 ) -> None:
     """Run a sweep: one HDF5 file per episode (named by config hash) and a manifest.csv."""
     from gaitsim.config import ConfigError
-    from gaitsim.sweep import SweepError, load_sweep, plan_sweep, run_sweep
+    from gaitsim.sweep import check_executor, load_sweep, plan_sweep, run_sweep
 
     try:
         sw = load_sweep(config, set_ or [])
-    except ConfigError as exc:
+        check_executor(executor, workers, scheduler)   # before a dry run too, so it says what a run would
+    except ConfigError as exc:  # SweepError included
         fail(str(exc))
     if dry_run:
         _, out_dir, items = plan_sweep(sw, out, force=force)

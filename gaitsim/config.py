@@ -473,7 +473,10 @@ def _format_validation(err: ValidationError, source: str, root: yaml.Node | None
             continue
         got = e.get("input")
         shown = "" if isinstance(got, (dict, list)) and kind != "speed_type" else f", got {got!r}"
-        if kind == "extra_forbidden":
+        if kind == "extra_forbidden" and key == "sweep":
+            msg = ("unknown key 'sweep': this is a sweep config (run it with `gaitsim sweep`); an episode "
+                   "config, or the base: of one, has no sweep: block")
+        elif kind == "extra_forbidden":
             msg = f"unknown key '{key}'{suggest(key)}"
         elif kind == "speed_type":
             msg = f"key 'speed': {SPEED_EXPECTED}{shown}"

@@ -1000,6 +1000,19 @@ def _warn(message: str) -> None:
     print(f"warning: {message}", file=sys.stderr)
 
 
+def check_executor(executor: str = "process", workers: int | None = None, scheduler: Any = None) -> None:
+    """Raise SweepError for executor options ``run_sweep`` would refuse (a dry run checks them too)."""
+    if executor not in EXECUTORS:
+        raise SweepError(f"--executor {executor!r}: expected one of {', '.join(EXECUTORS)}")
+    if workers is not None and (not isinstance(workers, int) or workers < 1):
+        raise SweepError(f"--workers {workers!r}: expected a whole number >= 1")
+    if executor == "dask":
+        _import_distributed()
+        if scheduler is None:
+            raise SweepError("--executor dask needs --scheduler ADDRESS of a running Dask scheduler "
+                             "(e.g. tcp://10.0.0.5:8786)")
+
+
 def run_sweep(path: str | Path | Sweep, out: str | Path | None = None, workers: int | None = None,
               overrides: Iterable[str] = (), force: bool = False, executor: str = "process",
               scheduler: Any = None, progress: bool = True, log: Callable[[str], None] | None = None):
@@ -1012,15 +1025,7 @@ def run_sweep(path: str | Path | Sweep, out: str | Path | None = None, workers: 
     re-raises KeyboardInterrupt; the next run resumes. ``df.attrs['sweep']`` holds counts.
     """
     log = log or _warn
-    if executor not in EXECUTORS:
-        raise SweepError(f"--executor {executor!r}: expected one of {', '.join(EXECUTORS)}")
-    if workers is not None and (not isinstance(workers, int) or workers < 1):
-        raise SweepError(f"--workers {workers!r}: expected a whole number >= 1")
-    if executor == "dask":
-        _import_distributed()
-        if scheduler is None:
-            raise SweepError("--executor dask needs --scheduler ADDRESS of a running Dask scheduler "
-                             "(e.g. tcp://10.0.0.5:8786)")
+    check_executor(executor, workers, scheduler)
     sweep = path if isinstance(path, Sweep) else load_sweep(path, overrides)
     client, owned = _dask_connect(scheduler) if executor == "dask" else (None, False)
     try:

@@ -196,3 +196,25 @@ def test_stored_analysis_settings_are_used_and_an_invalid_set_warns():
     with pytest.warns(UserWarning, match="bogus|classified with the defaults"):
         a = _analysis_config({"name": "x", "config": "analysis: {warmup: 8, bogus: 1}"})
     assert a.warmup != 8
+
+
+def test_a_pair_without_a_lag_has_no_tilt():
+    """An onset missed leaves the pair's lag nan; its tilt window must not be built from the far
+    onset the stride keeps (it may be the previous stride's)."""
+    from gaitsim.analysis.gaits import Stride
+    from gaitsim.analysis.tilt import stride_tilts
+    time = np.arange(0.0, 3.0, 0.002)
+    swing = np.zeros((len(time), 4), dtype=bool)
+    # LF, RF, RH swing at 0.1 and 1.5 s; LH at 0.1, 0.5 and 1.5 s, so a stride that kept LH's 0.5 s
+    # onset would get a pair-1 window (0.2, 0.5) s from the stride before
+    for leg, starts in ((0, (0.1, 1.5)), (1, (0.1, 1.5)), (2, (0.1, 0.5, 1.5)), (3, (0.1, 1.5))):
+        for t0 in starts:
+            swing[(time >= t0) & (time < t0 + 0.1), leg] = True
+    traces = {"time": time, "body/pitch": np.full(len(time), 0.02), "legs/load": np.ones((len(time), 4)),
+              "legs/swing": swing}
+    ok = Stride(start=1.5, period=1.0, onsets=(1.5, 1.5, 1.5, 1.5), lag1=0.0, lag2=0.0, gait="trot")
+    missed = Stride(start=1.5, period=1.0, onsets=(1.5, 1.5, 0.5, 1.5), lag1=np.nan, lag2=0.0, gait="none")
+    (a,) = stride_tilts(traces, [ok], 1.0, 0.005)
+    assert a[:2] == ("down", "down")
+    (b,) = stride_tilts(traces, [missed], 1.0, 0.005)
+    assert b[0] == "none" and not np.isfinite(b[2]) and b[1] == "down"

@@ -273,3 +273,20 @@ def test_urdf_folder(tmp_path, monkeypatch):
     code, lines, _ = invoke(["run", "c.yaml", "--out", "o.h5"], tmp_path)
     assert code == 2
     assert lines == [f"error: c.yaml:4: key 'model.urdf': {tmp_path / 'q.urdf'} is a folder, expected a URDF file"]
+
+
+def test_a_sweep_config_given_to_run_says_to_use_sweep(tmp_path, root):
+    code, lines, files = invoke(["run", root / "configs" / "sweep_example.yaml", "--out", tmp_path / "o.h5"], tmp_path)
+    assert code == 2 and len(lines) == 1 and files == []
+    assert "unknown key 'sweep': this is a sweep config (run it with `gaitsim sweep`)" in lines[0]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--workers", "0"], "error: --workers 0: expected a whole number >= 1"),
+    (["--executor", "foo"], "error: --executor 'foo': expected one of"),
+])
+def test_a_dry_run_checks_the_executor_options_as_a_run_would(tmp_path, root, args, message):
+    code, lines, files = invoke(["sweep", root / "configs" / "sweep_example.yaml", "--dry-run",
+                                 "--out", tmp_path / "out", *args], tmp_path)
+    assert code == 2 and lines and lines[0].startswith(message), lines
+    assert files == []

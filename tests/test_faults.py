@@ -296,3 +296,43 @@ def test_a_different_seed_changes_only_the_initial_cpg_state(tmp_path):
     assert {"cpg/flexor", "cpg/extensor"} & differ_at_t0
     for k in ("time", "body/x", "body/z", "body/pitch", "body/vx", "legs/hip_angle", "legs/length", "legs/load"):
         assert np.array_equal(d0[k][0], d7[k][0]), k  # the body starts the same
+
+
+def test_classify_refuses_bad_options_before_reading_anything(tmp_path, episode_file):
+    """A bad --warmup or --table is a one-line error with exit 2, never a traceback, and no file."""
+    (tmp_path / "d").mkdir()
+    (tmp_path / "f.txt").write_text("x")
+    cases = [
+        (["--warmup", "-1"], "error: --warmup -1: expected a time >= 0 s"),
+        (["--timeline", "--warmup", "1"], "error: --warmup does not apply to --timeline"),
+        (["--timeline", "--table", tmp_path / "t.md"], "error: --table writes the 3x3 table of whole episodes"),
+        (["--table", tmp_path / "d"], f"error: --table {tmp_path / 'd'}: is a folder"),
+        (["--table", tmp_path / "f.txt" / "x.md"], f"cannot create folder {tmp_path / 'f.txt'}: "
+                                                   f"{tmp_path / 'f.txt'} is a file"),
+    ]
+    for args, message in cases:
+        code, stdout, err = invoke("classify", episode_file, *args)
+        assert code == 2 and len(err) == 1 and err[0].startswith("error: --") and message in err[0], (args, err)
+        assert stdout == ""
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["d", "f.txt"]
+
+
+def test_classify_table_in_a_new_folder_and_a_warmup_past_the_end(tmp_path, episode_file):
+    out = tmp_path / "new" / "deeper" / "t.md"
+    code, stdout, err = invoke("classify", episode_file, "--table", out)
+    assert code == 0, err
+    assert "rule" in out.read_text() and f"wrote {out}" in stdout
+    code, stdout, err = invoke("classify", episode_file, "--warmup", "100")
+    assert code == 0 and " none " in stdout
+    assert any("--warmup 100 s is not shorter than the episode" in line for line in err), err
+
+
+def test_a_fall_before_the_warmup_is_said_and_keeps_the_configured_target(tmp_path):
+    out = tmp_path / "f.h5"
+    code, stdout, err = invoke("run", SMOKE, *[a for s in SHORT for a in ("--set", s)],
+                               "--set", "termination.min_height=10", "--out", out)
+    assert code == 0, err
+    assert "note          the episode ended before the analysis warm-up" in stdout
+    assert "(target " in stdout and "as configured)" in stdout
+    code, stdout, err = invoke("classify", out, "--timeline")
+    assert code == 0 and any("no whole stride after the start-up" in line for line in err), err
