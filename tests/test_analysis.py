@@ -1,5 +1,6 @@
 """The classifier on synthetic footfalls of all nine gaits (no simulation)."""
 import numpy as np
+import pandas as pd
 import pytest
 
 from gaitsim.analysis import GAIT_TABLE, strides
@@ -218,3 +219,22 @@ def test_a_pair_without_a_lag_has_no_tilt():
     assert a[:2] == ("down", "down")
     (b,) = stride_tilts(traces, [missed], 1.0, 0.005)
     assert b[0] == "none" and not np.isfinite(b[2]) and b[1] == "down"
+
+
+def test_chance_agreement_of_the_rule():
+    """Shuffling the gaits among the episodes: a table built to agree scores far above its shuffles,
+    one whose gaits ignore the tilts scores about as its shuffles do."""
+    from gaitsim.analysis.table import chance_share, chance_text
+    cells = [("up", "up", "LS-walk"), ("level", "level", "trot"), ("up", "down", "RT-gallop"),
+             ("down", "up", "LT-gallop"), ("level", "down", "U-canter-2")]
+    rows = [dict(tilt_pair1=a, tilt_pair2=b, gait=g, steady=True) for a, b, g in cells for _ in range(6)]
+    c = chance_share(pd.DataFrame(rows), permutations=2000)
+    assert (c["k"], c["n"]) == (30, 30) and c["reached"] == 0 and c["p"] == pytest.approx(1 / 2001)
+    assert 4 < c["mean"] < 8   # 30 episodes, 5 gaits of 6 each: 6 expected by chance
+    # the same gaits, cells scrambled: no better than shuffled
+    rng = np.random.default_rng(3)
+    gaits = [r["gait"] for r in rows]
+    scrambled = pd.DataFrame([dict(r, gait=g) for r, g in zip(rows, rng.permutation(gaits))])
+    s = chance_share(scrambled, permutations=2000)
+    assert s["p"] > 0.05
+    assert chance_text(pd.DataFrame(rows)).startswith("By chance")

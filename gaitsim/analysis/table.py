@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pandas as pd
 
 from gaitsim.analysis.gaits import GAIT_TABLE, STATES
@@ -44,6 +45,48 @@ def wilson_interval(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
     return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def chance_share(df: pd.DataFrame, permutations: int = 10000, seed: int = 0) -> dict:
+    """What the rule's agreement would be by chance: the gaits shuffled among the same episodes.
+
+    The episodes of ``rule_share`` (steady, both tilts measured) keep their measured tilts; their
+    gait labels are permuted ``permutations`` times (a fixed ``seed``, so the report is
+    reproducible). Returns the observed count ``k`` of ``n``, the shuffles' mean and central 95%
+    range, and the one-sided permutation p-value (1 + shuffles reaching k) / (1 + permutations).
+    The gait mix and the tilt mix are kept, so a table that agreed only because most episodes
+    are level trots would score about as well shuffled."""
+    d = _steady(df)
+    d = d[d.tilt_pair1.isin(STATES) & d.tilt_pair2.isin(STATES)] if not d.empty else d
+    n = len(d)
+    if n == 0:
+        return {"k": 0, "n": 0, "mean": math.nan, "lo": math.nan, "hi": math.nan, "p": math.nan}
+    predicted = np.array([GAIT_TABLE[(a, b)] for a, b in zip(d.tilt_pair1, d.tilt_pair2)])
+    gaits = d.gait.to_numpy()
+    k = int((predicted == gaits).sum())
+    rng = np.random.default_rng(seed)
+    hits = np.array([(predicted == rng.permutation(gaits)).sum() for _ in range(permutations)])
+    lo, hi = np.percentile(hits, [2.5, 97.5])
+    return {"k": k, "n": n, "mean": float(hits.mean()), "lo": float(lo), "hi": float(hi),
+            "reached": int((hits >= k).sum()), "permutations": permutations,
+            "p": (1 + int((hits >= k).sum())) / (1 + permutations)}
+
+
+def chance_text(df: pd.DataFrame) -> str:
+    """One line: the agreement against the shuffled gaits' (all episodes, and without the trots)."""
+    parts, sizes = [], []
+    for label, sub in (("all", df), ("without the trots", df[df.gait != "trot"] if "gait" in df.columns else df)):
+        c = chance_share(sub)
+        if c["n"] and c["n"] not in sizes:   # no second line when there is no trot to leave out
+            sizes.append(c["n"])
+            p = (f"no shuffle reached {c['k']}, p <= {c['p']:.4f}" if not c["reached"]
+                 else f"{c['reached']} shuffles reached {c['k']}, p = {c['p']:.4f}")
+            parts.append(f"{label}: {c['k']}/{c['n']} against {c['mean']:.1f} by chance (95% of shuffles "
+                         f"{c['lo']:.0f}-{c['hi']:.0f}; {p})")
+    if not parts:
+        return ""
+    return ("By chance (the gaits shuffled among the same episodes, 10,000 times, seed 0; tilts kept): "
+            + "; ".join(parts) + ".")
 
 
 def share_text(k: int, n: int) -> str:
@@ -113,4 +156,7 @@ def tilt_table_markdown(df: pd.DataFrame) -> str:
     lines += ["", f"Of the {POPULATION}, those whose gait is the one the rule predicts from the measured tilts: "
                   f"{share}." + (f" {pushed} of them ran with a push on the torso (perturbation.push)." if pushed else ""),
               ""]
+    chance = chance_text(df)
+    if chance:
+        lines += [chance, ""]
     return "\n".join(lines)
