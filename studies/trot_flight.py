@@ -9,6 +9,9 @@ trot at 1.03 m/s has none (duty 0.56). One speed parameter of the 1.08 m/s point
                                                     # -0.55/-0.75/-0.95 rad x gain 7/9 N m/rad at the
                                                     # 1.08 m/s point, k2 = 0.07 seeds 0-1 and k2 = 0
                                                     # seed 0: 36 episodes, about 1 min
+    python studies/trot_flight.py more              # Tr / swing leg length at the 1.08 m/s point, the
+                                                    # stance leg's length target / damping: 35 episodes
+    python studies/trot_flight.py damping           # stance leg damping 15-40 N s/m, seeds 0-5: 35 episodes
 """
 from __future__ import annotations
 
@@ -34,7 +37,27 @@ WITH_HIP = {f"stance leg {kp}, hip {tgt} / {hkp}": [f"speed_map.3.stance_length_
                                                     f"speed_map.3.stance_hip_target={tgt}",
                                                     f"speed_map.3.stance_hip_kp={hkp}"]
             for kp in (2000, 2500) for tgt in (-0.55, -0.75, -0.95) for hkp in (7.0, 9.0)}
-GRIDS = {"one": (ONE_AT_A_TIME, range(4)), "with_hip": (WITH_HIP, range(2))}
+
+def _tr_at_1p08(tr: float) -> list[str]:
+    """Tr at the 1.08 m/s point only: a speed-map key must be given at every point."""
+    return [f"speed_map.{i}.tr={tr if i == 3 else 0.0473}" for i in range(8)]
+
+
+# session 14: the levers "one" left out: the neurons' speed (Tr) and the swing leg's length at the
+# 1.08 m/s point, and two fixed leg parameters (the stance leg's length target and damping)
+MORE = {
+    "shipped": [],
+    "Tr 0.040 at 1.08": _tr_at_1p08(0.040),
+    "Tr 0.055 at 1.08": _tr_at_1p08(0.055),
+    "swing leg 0.105 m": ["speed_map.3.swing_length_target=0.105"],
+    "swing leg 0.130 m": ["speed_map.3.swing_length_target=0.130"],
+    "stance leg target 0.200 m": ["pd.stance.length_target=0.200"],
+    "stance leg damping 20": ["pd.stance.length_kd=20"],
+}
+# "more" found a first flight with the stance leg damped 20 instead of 40 N s/m: around it
+DAMPING = {f"stance leg damping {kd}": [f"pd.stance.length_kd={kd}"] for kd in (15, 20, 25, 30, 40)}
+GRIDS = {"one": (ONE_AT_A_TIME, range(4)), "with_hip": (WITH_HIP, range(2)), "more": (MORE, range(4)),
+         "damping": (DAMPING, range(6))}
 
 
 def one(job: tuple[list[str], str, float, int]) -> dict:
