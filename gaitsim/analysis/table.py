@@ -55,7 +55,8 @@ def chance_share(df: pd.DataFrame, permutations: int = 10000, seed: int = 0) -> 
     reproducible). Returns the observed count ``k`` of ``n``, the shuffles' mean and central 95%
     range, and the one-sided permutation p-value (1 + shuffles reaching k) / (1 + permutations).
     The gait mix and the tilt mix are kept, so a table that agreed only because most episodes
-    are level trots would score about as well shuffled."""
+    are level trots would score about as well shuffled. Like ``wilson_interval`` it treats the
+    episodes as exchangeable, which episodes sharing seeds and speeds only approximate."""
     d = _steady(df)
     d = d[d.tilt_pair1.isin(STATES) & d.tilt_pair2.isin(STATES)] if not d.empty else d
     n = len(d)
