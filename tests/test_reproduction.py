@@ -196,3 +196,28 @@ def test_a_backward_lean_puts_the_canters_in_their_own_cells():
     plain = gait("speed=1.55", "feedback.k2=0.07", "seed=0", "duration=20")
     assert plain["gait"] in ("L-canter", "R-canter") and plain["steady"], plain["gait"]
     assert GAIT_TABLE[(plain["tilt_pair1"], plain["tilt_pair2"])] != plain["gait"]
+
+
+def test_both_walks_lift_a_pair_after_the_ipsilateral_foot_lands():   # about 6 s
+    """What holds the walks (docs/reproduction.md, gap 4): the leg of a split pair that lifts first
+    does so after the foot on its own side has landed, in both walks; the DS-walk's hind leg later
+    (0.18 of a stride in the main job) than the LS-walk's fore leg (0.05)."""
+    from gaitsim.analysis.events import swing_onsets
+    from gaitsim.analysis.gaits import strides
+    from gaitsim.analysis.handover import pair_handovers
+    leads = {}
+    for seed in range(6):
+        r = run_episode(load_config(MODEL, ["duration=20", "speed=0.23", "feedback.k2=0.07", f"seed={seed}"]))
+        st = [s for s in strides(swing_onsets(r.traces), 0.05, t_from=5.0) if s.gait in ("LS-walk", "DS-walk")]
+        for s, h in zip(st, pair_handovers(r.traces, st)):
+            for first, rel, delay in h.values():
+                leads.setdefault(s.gait, []).append((first, rel, delay / s.period))
+        if len(leads) == 2:
+            break
+    assert set(leads) == {"LS-walk", "DS-walk"}, set(leads)
+    for g, first_leg in (("LS-walk", "fore"), ("DS-walk", "hind")):
+        rows = leads[g]
+        share = np.mean([f == first_leg and rel == "ipsilateral" for f, rel, _ in rows])
+        assert share >= 0.95, (g, share, len(rows))
+    lead = {g: np.median([x for *_, x in rows]) for g, rows in leads.items()}
+    assert lead["LS-walk"] < 0.1 < lead["DS-walk"], lead
