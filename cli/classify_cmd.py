@@ -11,7 +11,7 @@ from typing import List, Optional
 
 import typer
 
-from gaitsim_cli.common import EXIT_FAILED, fail, warn
+from gaitsim_cli.common import EXIT_FAILED, check_output_path, fail, warn
 
 COLUMNS = ["file", "status", "speed_target", "speed", "stride_period", "duty_factor", "flight_fraction",
            "lag1", "lag2", "gait", "steady", "footfall_order", "tilt_pair1", "tilt_pair2"]
@@ -41,7 +41,7 @@ def classify(
     if table_out is not None:
         if timeline:
             fail("--table writes the 3x3 table of whole episodes; it cannot be combined with --timeline")
-        _check_table_path(table_out)
+        check_output_path(table_out, "--table", "tilt_table.md")
     files, sweeps = [], []
     for p in paths:
         if p.is_dir() and (p / "manifest.csv").exists():
@@ -118,19 +118,6 @@ def classify(
         raise typer.Exit(EXIT_FAILED)
     if not n_files:
         fail("no episode files found")
-
-
-def _check_table_path(out: Path) -> None:
-    """Refuse, before any work, a --table that is a folder or cannot be created; make its folder."""
-    if out.is_dir():
-        fail(f"--table {out}: is a folder, expected a file name such as {out / 'tilt_table.md'}")
-    blocker = next((p for p in [out.parent, *out.parent.parents] if p.exists()), None)
-    if blocker is not None and not blocker.is_dir():
-        fail(f"--table {out}: cannot create folder {out.parent}: {blocker} is a file")
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        fail(f"--table {out}: cannot create folder {out.parent} ({exc.strerror or exc})")
 
 
 def _warn_if_nothing_left(path: Path, row: dict, warmup: Optional[float]) -> None:

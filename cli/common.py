@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import typer
 
@@ -21,3 +22,17 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> None:
 
 def warn(message: str) -> None:
     print(f"warning: {message}", file=sys.stderr)
+
+
+def check_output_path(out: Path, option: str, example: str) -> None:
+    """Refuse, before any work, an output file path that is a folder or whose folder cannot be made
+    (a regular file on the way); make the folder. ``example`` is a file name for the message."""
+    if out.is_dir():
+        fail(f"{option} {out}: is a folder, expected a file name such as {out / example}")
+    blocker = next((p for p in [out.parent, *out.parent.parents] if p.exists()), None)
+    if blocker is not None and not blocker.is_dir():
+        fail(f"{option} {out}: cannot create folder {out.parent}: {blocker} is a file")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        fail(f"{option} {out}: cannot create folder {out.parent} ({exc.strerror or exc})")

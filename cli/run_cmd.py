@@ -14,7 +14,7 @@ from typing import List, Optional
 
 import typer
 
-from gaitsim_cli.common import EXIT_FAILED, EXIT_INTERRUPTED, fail
+from gaitsim_cli.common import EXIT_FAILED, EXIT_INTERRUPTED, check_output_path, fail
 
 
 def run(
@@ -73,15 +73,10 @@ def run(
 
 def _check_output(out: Path, force: bool, stem: str) -> None:
     """Refuse, before running, an --out that exists (without --force) or cannot be written."""
-    if out.is_dir():
-        fail(f"--out {out}: is a folder, expected a file name such as {out / (stem + '.h5')}")
-    if out.exists() and not force:
+    if out.exists() and not out.is_dir() and not force:
         fail(f"{out} exists; use --force to overwrite it")
-    blocker = next((p for p in [out.parent, *out.parent.parents] if p.exists()), None)
-    if blocker is not None and not blocker.is_dir():
-        fail(f"--out {out}: cannot create folder {out.parent}: {blocker} is a file")
+    check_output_path(out, "--out", stem + ".h5")
     try:
-        out.parent.mkdir(parents=True, exist_ok=True)
         fd, probe = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".probe", dir=out.parent)
         os.close(fd)
         os.unlink(probe)
@@ -109,7 +104,9 @@ def _print_summary(row: dict, out: Path, result) -> None:
         typer.echo(f"note          the episode ended before the analysis warm-up ({warmup:g} s): nothing to classify")
     target = f('speed_target')
     if target in ("-", "nan"):   # nothing after the warm-up: say what was asked for instead
-        target = f"{result.config.speed} as configured"
+        sp = result.config.speed
+        target = (f"{sp:g} m/s as configured" if isinstance(sp, (int, float))
+                  else f"a ramp {sp.start:g} -> {sp.end:g} m/s as configured")
     typer.echo(f"speed         {f('speed')} m/s (target {target})")
     typer.echo(f"stride        {f('stride_period')} s  ({f('stride_frequency')} Hz, {f('strides', '{}')} strides)")
     typer.echo(f"duty factor   {duty}  flight {f('flight_fraction', '{:.2f}')}")

@@ -39,8 +39,13 @@ WITH_HIP = {f"stance leg {kp}, hip {tgt} / {hkp}": [f"speed_map.3.stance_length_
             for kp in (2000, 2500) for tgt in (-0.55, -0.75, -0.95) for hkp in (7.0, 9.0)}
 
 def _tr_at_1p08(tr: float) -> list[str]:
-    """Tr at the 1.08 m/s point only: a speed-map key must be given at every point."""
-    return [f"speed_map.{i}.tr={tr if i == 3 else 0.0473}" for i in range(8)]
+    """Tr at the 1.08 m/s point only (index 3): a speed-map key must be given at every point, the
+    others get the model's cpg.tr."""
+    from quick import MODEL
+    from gaitsim.config import load_config
+    cfg = load_config(MODEL)
+    assert cfg.speed_map[3].speed == 1.08, "the 1.08 m/s point moved: update this study"
+    return [f"speed_map.{i}.tr={tr if i == 3 else cfg.cpg.tr}" for i in range(len(cfg.speed_map))]
 
 
 # session 14: the levers "one" left out: the neurons' speed (Tr) and the swing leg's length at the

@@ -229,7 +229,7 @@ def test_chance_agreement_of_the_rule():
              ("down", "up", "LT-gallop"), ("level", "down", "U-canter-2")]
     rows = [dict(tilt_pair1=a, tilt_pair2=b, gait=g, steady=True) for a, b, g in cells for _ in range(6)]
     c = chance_share(pd.DataFrame(rows), permutations=2000)
-    assert (c["k"], c["n"]) == (30, 30) and c["reached"] == 0 and c["p"] == pytest.approx(1 / 2001)
+    assert (c["k"], c["n"]) == rule_share(pd.DataFrame(rows)) == (30, 30) and c["reached"] == 0 and c["p"] == pytest.approx(1 / 2001)
     assert 4 < c["mean"] < 8   # 30 episodes, 5 gaits of 6 each: 6 expected by chance
     # the same gaits, cells scrambled: no better than shuffled
     rng = np.random.default_rng(3)

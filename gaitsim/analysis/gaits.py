@@ -78,6 +78,10 @@ class Stride:
     lag2: float             # 2nd pair (LF fore, RH hind)
     gait: str
 
+    def lag(self, pair: str) -> float:
+        """The lag of ``pair`` ('pair1' or 'pair2'); nan when an onset was missed."""
+        return self.lag1 if pair == "pair1" else self.lag2
+
     @property
     def rf_phase(self) -> float:
         """RF's swing onset within the LF stride, in [0, 1): 0.5 when the fore legs alternate."""

@@ -57,8 +57,8 @@ def pair_handovers(traces: dict, strides_: list) -> list[dict]:
         for name, (fore, hind) in PAIRS.items():
             t_f, t_h = s.onsets[fore], s.onsets[hind]
             row[name] = ("none", "none", float("nan"))
-            lag = s.lag1 if name == "pair1" else s.lag2   # nan: an onset missed, the pair not paired
-            if not (np.isfinite(t_f) and np.isfinite(t_h) and np.isfinite(lag)):
+            # no lag (an onset missed): the far onset kept in s.onsets may be another stride's
+            if not (np.isfinite(t_f) and np.isfinite(t_h) and np.isfinite(s.lag(name))):
                 continue
             first, leg, t = ("fore", fore, t_f) if t_f <= t_h else ("hind", hind, t_h)
             hit = last_touchdown(td, leg, t, within=s.period)

@@ -20,13 +20,16 @@ def obeys_rule(df: pd.DataFrame) -> pd.Series:
                      index=df.index, dtype=bool)
 
 
+def _rule_episodes(df: pd.DataFrame) -> pd.DataFrame:
+    """The episodes the rule's share counts: steady ones with a measured tilt on both pairs."""
+    d = _steady(df)
+    return d[d.tilt_pair1.isin(STATES) & d.tilt_pair2.isin(STATES)] if not d.empty else d
+
+
 def rule_share(df: pd.DataFrame) -> tuple[int, int]:
     """(episodes obeying the rule, episodes with a measured tilt on both pairs), steady ones only."""
-    d = _steady(df)
-    if d.empty:
-        return 0, 0
-    d = d[d.tilt_pair1.isin(STATES) & d.tilt_pair2.isin(STATES)]
-    return int(obeys_rule(d).sum()), len(d)
+    d = _rule_episodes(df)
+    return (int(obeys_rule(d).sum()), len(d)) if not d.empty else (0, 0)
 
 
 POPULATION = "steady constant-speed episodes with k2 > 0"
@@ -57,14 +60,13 @@ def chance_share(df: pd.DataFrame, permutations: int = 10000, seed: int = 0) -> 
     The gait mix and the tilt mix are kept, so a table that agreed only because most episodes
     are level trots would score about as well shuffled. Like ``wilson_interval`` it treats the
     episodes as exchangeable, which episodes sharing seeds and speeds only approximate."""
-    d = _steady(df)
-    d = d[d.tilt_pair1.isin(STATES) & d.tilt_pair2.isin(STATES)] if not d.empty else d
-    n = len(d)
+    d = _rule_episodes(df)
+    k, n = rule_share(df)
     if n == 0:
         return {"k": 0, "n": 0, "mean": math.nan, "lo": math.nan, "hi": math.nan, "p": math.nan}
+    # obeys_rule's comparison, vectorised for the shuffles: the cell's predicted gait against the label
     predicted = np.array([GAIT_TABLE[(a, b)] for a, b in zip(d.tilt_pair1, d.tilt_pair2)])
     gaits = d.gait.to_numpy()
-    k = int((predicted == gaits).sum())
     rng = np.random.default_rng(seed)
     hits = np.array([(predicted == rng.permutation(gaits)).sum() for _ in range(permutations)])
     lo, hi = np.percentile(hits, [2.5, 97.5])

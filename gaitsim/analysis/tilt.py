@@ -51,8 +51,8 @@ def stride_tilts(traces: dict, strides_: list, late: float, threshold: float) ->
         row = {}
         for name, (fore, hind) in PAIRS.items():
             # no lag (an onset missed): the far onset kept in s.onsets may be another stride's
-            lag = s.lag1 if name == "pair1" else s.lag2
-            w = pair_window(ends[fore], ends[hind], s.onsets[fore], s.onsets[hind]) if np.isfinite(lag) else None
+            w = (pair_window(ends[fore], ends[hind], s.onsets[fore], s.onsets[hind])
+                 if np.isfinite(s.lag(name)) else None)
             p = dl = np.nan
             if w is not None:
                 t0, t1 = w
