@@ -1,6 +1,6 @@
 """Study (gap 4): which feet's landing transients does the unperturbed DS-walk rest on?
 
-    python studies/load_transient.py [--csv F]   # 0.23 m/s, k2 = 0.07, seeds 0-5: 48 episodes, about 1 min
+    python studies/load_transient.py [--csv F]   # 0.23 m/s, k2 = 0.07, seeds 0-5: 54 episodes, about 1.3 min
     python studies/load_transient.py --speed 1.55 --seeds 12   # the canter band, seeds 0-11
 
 A 5 ms low-pass of every foot's load (``feedback.load_filter_tau``) turns the DS-walks at 0.23 m/s
@@ -8,13 +8,15 @@ into LS-walks (docs/reproduction.md, section 6, gap 4). Here the load is changed
 by wrapping the controller's pure step (``gaitsim.controller.control_step``) for the study; the
 shipped controller is not touched:
 
+- ``all 5 ms``: the shipped low-pass on every foot, through the wrapper (a check: it must repeat
+  ``feedback.load_filter_tau=0.005``, tests/test_load_transient.py);
 - ``fore 5 ms`` / ``hind 5 ms``: the same first-order low-pass, on the fore feet (LF, RF) or the hind
   feet (LH, RH) only;
 - ``clip 60 N`` / ``clip 30 N``: every foot's load capped (three / one and a half times the walk's
   stance load), which cuts the 1-2 ms landing spike's height and impulse but leaves its timing and the
   stance loads;
 - ``fore delayed 5 ms`` / ``2 ms``: the fore feet's load as it was 5 / 2 ms earlier, not smoothed (a
-  low-pass both smooths and delays).
+  low-pass both smooths and delays); ``all delayed 5 ms``: every foot's.
 """
 from __future__ import annotations
 
