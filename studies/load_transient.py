@@ -1,4 +1,4 @@
-"""Study (gap 4): which feet's landing transients does the unperturbed DS-walk rest on?
+"""Study (gap 4): which feet's load, and which part of its signal, does the unperturbed DS-walk rest on?
 
     python studies/load_transient.py [--csv F]   # 0.23 m/s, k2 = 0.07, seeds 0-5: 54 episodes, about 1.3 min
     python studies/load_transient.py --speed 1.55 --seeds 12   # the canter band, seeds 0-11
