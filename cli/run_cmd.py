@@ -98,8 +98,7 @@ def _print_summary(row: dict, out: Path, result) -> None:
     elif result.reason:
         status += f" {result.reason}"
     typer.echo(f"status        {status}")
-    from gaitsim.analysis.summary import _analysis_config
-    warmup = _analysis_config(result.attrs()).warmup
+    warmup = result.config.analysis.warmup
     if result.end_time <= warmup:
         typer.echo(f"note          the episode ended before the analysis warm-up ({warmup:g} s): nothing to classify")
     target = f('speed_target')

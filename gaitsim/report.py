@@ -91,6 +91,27 @@ def _split_cut(st: pd.DataFrame) -> float:
     return 0.05
 
 
+def _split_pair_strides(st: pd.DataFrame) -> dict[str, pd.DataFrame]:
+    """Per gait (and 'all'): its split pair-strides (|lag| at or above the level threshold), both pairs
+    stacked, with ``_pair`` ('pair1'/'pair2') and ``_lag``. A gait uses the strides of steady episodes of
+    that gait that carry its label; 'all' uses every stride. Gaits without split pair-strides are left out."""
+    every, cut = st, _split_cut(st)
+    mine = st[st.episode_steady & (st.gait == st.episode_gait)]
+    out = {}
+    for g in list(GAITS) + ["all"]:
+        d = every if g == "all" else mine[mine.gait == g]
+        x = pd.concat([d[np.isfinite(d[lag]) & (d[lag].abs() >= cut)].assign(_lag=lambda y, l=lag: y[l], _pair=pair)
+                       for pair, lag in (("pair1", "lag1"), ("pair2", "lag2"))])
+        if not x.empty:
+            out[g] = x
+    return out
+
+
+def _of_pair(d: pd.DataFrame, column: str) -> np.ndarray:
+    """Each stacked pair-stride's own value of ``column`` ('{pair}' in it stands for pair1 or pair2)."""
+    return np.where(d._pair == "pair1", d[column.format(pair="pair1")], d[column.format(pair="pair2")])
+
+
 def window_sensitivity(st: pd.DataFrame) -> str:
     """Per gait and window: how often the sign of the pitch (and of the load difference) in the
     pair's stance matches the direction of the pair's lag, over split pair-strides (|lag| at or above
@@ -101,23 +122,14 @@ def window_sensitivity(st: pd.DataFrame) -> str:
     last row uses every stride."""
     if st.empty:
         return "(no strides)\n"
-    every, cut = st, _split_cut(st)
-    st = st[st.episode_steady & (st.gait == st.episode_gait)]
     lines = ["| gait | split pair-strides | " + " | ".join(f"pitch sign, last {w:.0%}" for w in WINDOWS) + " | "
              + " | ".join(f"load sign, last {w:.0%}" for w in WINDOWS) + " |",
              "|---|---|" + "---|" * (2 * len(WINDOWS))]
-    for g in list(GAITS) + ["all"]:
-        parts = []  # pair-strides of this gait, both pairs stacked
-        for pair, lag in (("pair1", "lag1"), ("pair2", "lag2")):
-            d = every if g == "all" else st[st.gait == g]
-            parts.append(d[np.isfinite(d[lag]) & (d[lag].abs() >= cut)].assign(_lag=lambda x, l=lag: x[l], _pair=pair))
-        d = pd.concat(parts)
-        if d.empty:
-            continue
+    for g, d in _split_pair_strides(st).items():
         cells = []
         for kind in ("pitch", "load_diff"):
             for w in WINDOWS:
-                col = np.where(d._pair == "pair1", d[f"{kind}_pair1_w{w}"], d[f"{kind}_pair2_w{w}"])
+                col = _of_pair(d, f"{kind}_{{pair}}_w{w}")
                 ok = np.isfinite(col)
                 # lag > 0 (fore leg first) <-> nose up (pitch < 0) <-> hind leg more loaded (fore - hind < 0)
                 agree = ((d._lag.to_numpy() > 0) == (col < 0))[ok]
@@ -134,16 +146,11 @@ def handover_table(st: pd.DataFrame) -> str:
     the median time from that touchdown to the lift-off (the swing onset), in s and in strides."""
     if st.empty or "handover_pair1" not in st.columns:
         return "(no strides)\n"
-    every, cut = st, _split_cut(st)
-    st = st[st.episode_steady & (st.gait == st.episode_gait)]
     lines = ["| gait | split pair-strides | fore leg first | last touchdown before the first lift-off: "
              + " / ".join(RELATIONS) + " (the pair's partner) | its median lead [s] | [stride] |", "|---|---|---|---|---|---|"]
-    for g in list(GAITS) + ["all"]:
-        d = every if g == "all" else st[st.gait == g]
-        parts = [pd.DataFrame({"first": d[f"first_{p}"], "rel": d[f"handover_{p}"],
-                               "delay": d[f"handover_delay_{p}"], "period": d["period"]})[
-                     np.isfinite(d[lag]) & (d[lag].abs() >= cut)] for p, lag in (("pair1", "lag1"), ("pair2", "lag2"))]
-        x = pd.concat(parts)
+    for g, d in _split_pair_strides(st).items():
+        x = pd.DataFrame({"first": _of_pair(d, "first_{pair}"), "rel": _of_pair(d, "handover_{pair}"),
+                          "delay": _of_pair(d, "handover_delay_{pair}"), "period": d["period"].to_numpy()})
         x = x[x.rel.isin(RELATIONS)]
         if x.empty:
             continue

@@ -61,9 +61,10 @@ def chance_share(df: pd.DataFrame, permutations: int = 10000, seed: int = 0) -> 
     are level trots would score about as well shuffled. Like ``wilson_interval`` it treats the
     episodes as exchangeable, which episodes sharing seeds and speeds only approximate."""
     d = _rule_episodes(df)
-    k, n = rule_share(df)
+    k, n = int(obeys_rule(d).sum()), len(d)   # rule_share's count
     if n == 0:
-        return {"k": 0, "n": 0, "mean": math.nan, "lo": math.nan, "hi": math.nan, "p": math.nan}
+        return {"k": 0, "n": 0, "mean": math.nan, "lo": math.nan, "hi": math.nan, "p": math.nan,
+                "reached": 0, "permutations": permutations}
     # obeys_rule's comparison, vectorised for the shuffles: the cell's predicted gait against the label
     predicted = np.array([GAIT_TABLE[(a, b)] for a, b in zip(d.tilt_pair1, d.tilt_pair2)])
     gaits = d.gait.to_numpy()
@@ -77,7 +78,7 @@ def chance_share(df: pd.DataFrame, permutations: int = 10000, seed: int = 0) -> 
 
 def chance_text(df: pd.DataFrame) -> str:
     """One line: the agreement against the shuffled gaits' (all episodes, and without the trots)."""
-    parts, sizes = [], []
+    parts, sizes, c = [], [], {}
     for label, sub in (("all", df), ("without the trots", df[df.gait != "trot"] if "gait" in df.columns else df)):
         c = chance_share(sub)
         if c["n"] and c["n"] not in sizes:   # no second line when there is no trot to leave out
@@ -88,8 +89,8 @@ def chance_text(df: pd.DataFrame) -> str:
                          f"{c['lo']:.0f}-{c['hi']:.0f}; {p})")
     if not parts:
         return ""
-    return ("By chance (the gaits shuffled among the same episodes, 10,000 times, seed 0; tilts kept): "
-            + "; ".join(parts) + ".")
+    return (f"By chance (the gaits shuffled among the same episodes, {c['permutations']:,} times, seed 0; "
+            "tilts kept): " + "; ".join(parts) + ".")
 
 
 def share_text(k: int, n: int) -> str:
