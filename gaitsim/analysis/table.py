@@ -61,13 +61,14 @@ def chance_share(df: pd.DataFrame, permutations: int = 10000, seed: int = 0) -> 
     are level trots would score about as well shuffled. Like ``wilson_interval`` it treats the
     episodes as exchangeable, which episodes sharing seeds and speeds only approximate."""
     d = _rule_episodes(df)
-    k, n = int(obeys_rule(d).sum()), len(d)   # rule_share's count
+    n = len(d)
     if n == 0:
         return {"k": 0, "n": 0, "mean": math.nan, "lo": math.nan, "hi": math.nan, "p": math.nan,
                 "reached": 0, "permutations": permutations}
     # obeys_rule's comparison, vectorised for the shuffles: the cell's predicted gait against the label
     predicted = np.array([GAIT_TABLE[(a, b)] for a, b in zip(d.tilt_pair1, d.tilt_pair2)])
     gaits = d.gait.to_numpy()
+    k = int((predicted == gaits).sum())   # obeys_rule(d).sum(), rule_share's count (tested)
     rng = np.random.default_rng(seed)
     hits = np.array([(predicted == rng.permutation(gaits)).sum() for _ in range(permutations)])
     lo, hi = np.percentile(hits, [2.5, 97.5])
