@@ -98,6 +98,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         state = initial_controller_state(cfg)
         params = control_params(cfg, cfg.speed_at(0.0))
         status, reason, t = "ok", "", 0.0
+        n_acc, load_acc, fed_acc = 0, [0.0] * 4, [0.0] * 4   # steps and load sums since the last sample
         t0 = time.perf_counter()
         step = 0
         for step in range(n_steps):
@@ -117,13 +118,19 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
                           f"|pitch| {abs(sen.pitch):.4g} rad > termination.max_pitch {term.max_pitch:.4g} rad")
                 break
             state, cmd = control_step(state, sen, params, dt)
+            # the loads are recorded as means over the steps since the last sample: a rigid landing's
+            # 1-2 ms spike, sampled every few steps, would alias (means per foot off by up to 17%)
+            n_acc += 1
+            load_acc = [a + x for a, x in zip(load_acc, sen.load)]
+            fed_acc = [a + x for a, x in zip(fed_acc, state.load_filtered)]
             if step % every == 0:
                 r = buf.n
                 d["time"][r] = t
                 d["body/x"][r], d["body/z"][r], d["body/pitch"][r], d["body/vx"][r] = sen.x, sen.z, sen.pitch, sen.vx
                 d["body/speed_target"][r] = cfg.speed_at(t) if varies else cfg.speed
-                d["legs/load"][r] = sen.load
-                d["legs/load_feedback"][r] = state.load_filtered
+                d["legs/load"][r] = [a / n_acc for a in load_acc]
+                d["legs/load_feedback"][r] = [a / n_acc for a in fed_acc]
+                n_acc, load_acc, fed_acc = 0, [0.0] * 4, [0.0] * 4
                 d["legs/contact"][r] = sen.contact
                 d["legs/swing"][r] = cmd.swing
                 d["legs/hip_angle"][r] = sen.hip

@@ -119,6 +119,28 @@ def test_a_forward_push_moves_the_load_from_the_hind_feet_to_the_fore_feet():
     assert 0.8 * predicted > per_newton > 1.5 * predicted, (per_newton, predicted)
 
 
+def test_the_recorded_load_is_the_mean_of_every_step_since_the_last_sample():
+    """At 500 Hz (one physics step in four) each load row is the mean of the four per-step loads ending at
+    its time, so a 1-2 ms landing spike keeps its impulse: running at 2.7 m/s, the feet carry the body's
+    weight on average (a sample of one step in four had been off by up to 17%)."""
+    base = ["speed=2.7", "duration=6"]
+    cfg = load_config(ROOT / "configs" / "model.yaml", base)
+    dt = cfg.physics.timestep
+    n = int(round(1 / (cfg.physics.record_rate * dt)))
+    assert n == 4
+    fine = run_episode(load_config(ROOT / "configs" / "model.yaml", base + [f"physics.record_rate={1 / dt}"]))
+    coarse = run_episode(cfg)
+    f, c = fine.traces, coarse.traces
+    assert np.array_equal(c["time"], f["time"][::n])
+    for key in ("legs/load", "legs/load_feedback"):
+        blocks = f[key][1:1 + n * (len(c["time"]) - 1)].reshape(-1, n, 4).mean(axis=1)
+        np.testing.assert_allclose(c[key][1:], blocks, rtol=1e-12, atol=1e-9)
+        assert np.array_equal(c[key][0], f[key][0])
+    late = c["time"] > 2.0
+    weight = 7.0 * cfg.physics.gravity   # the URDF's 7.0 kg (tests/test_model.py)
+    assert abs(c["legs/load"][late].sum(axis=1).mean() - weight) < 0.01 * weight
+
+
 @pytest.mark.filterwarnings("error")
 @pytest.mark.parametrize("path", EPISODE_CONFIGS, ids=lambda p: p.name)
 def test_every_shipped_config_loads_and_steps(path):
