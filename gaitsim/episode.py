@@ -151,4 +151,5 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         wall = time.perf_counter() - t0
         physics = body.physics_settings()
     physics["record_rate"] = 1.0 / (every * dt)
+    physics["load_record"] = "interval mean"   # absent in files made before the loads were averaged (docs/hdf5.md)
     return EpisodeResult(cfg, buf.trimmed(), status, t, reason, physics, wall, step)

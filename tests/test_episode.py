@@ -136,6 +136,15 @@ def test_the_recorded_load_is_the_mean_of_every_step_since_the_last_sample():
         blocks = f[key][1:1 + n * (len(c["time"]) - 1)].reshape(-1, n, 4).mean(axis=1)
         np.testing.assert_allclose(c[key][1:], blocks, rtol=1e-12, atol=1e-9)
         assert np.array_equal(c[key][0], f[key][0])
+    assert coarse.physics["load_record"] == "interval mean"
+    # with a low-pass the load fed to the CPG differs from the load: its own per-step values are averaged
+    lp = ["feedback.load_filter_tau=0.005", "duration=1"]
+    fine = run_episode(load_config(ROOT / "configs" / "model.yaml", base + lp + [f"physics.record_rate={1 / dt}"]))
+    lpc = run_episode(load_config(ROOT / "configs" / "model.yaml", base + lp)).traces
+    fed = fine.traces["legs/load_feedback"]
+    assert not np.allclose(fed, fine.traces["legs/load"], atol=1.0)
+    blocks = fed[1:1 + n * (len(lpc["time"]) - 1)].reshape(-1, n, 4).mean(axis=1)
+    np.testing.assert_allclose(lpc["legs/load_feedback"][1:], blocks, rtol=1e-12, atol=1e-9)
     late = c["time"] > 2.0
     weight = 7.0 * cfg.physics.gravity   # the URDF's 7.0 kg (tests/test_model.py)
     assert abs(c["legs/load"][late].sum(axis=1).mean() - weight) < 0.01 * weight
