@@ -53,10 +53,12 @@ def _footfalls(ax, t, contact, t0, t1):
 
 
 def gait_panel(axes, traces: dict, t0: float, t1: float, title: str):
-    """Paper Fig. 3 style: flexor outputs, footfall bars (grey = flight), body pitch."""
+    """Paper Fig. 3 style: flexor outputs, footfall bars (grey = flight), body pitch; then the feet's
+    loads (the input of the feedback, paper Figs. 5-6), clipped at their 99th percentile so that a
+    landing's spike does not flatten the stance loads."""
     t = traces["time"]
     sel = (t >= t0) & (t <= t1)
-    ax_f, ax_c, ax_p = axes
+    ax_f, ax_c, ax_p, ax_l = axes
     for leg, j in ROW_ORDER:
         ax_f.plot(t[sel] - t0, traces["cpg/flexor"][sel, j], color=LEG_COLOURS[leg], label=leg, lw=1.2)
     ax_f.set_ylabel("flexor y_f")
@@ -66,19 +68,29 @@ def gait_panel(axes, traces: dict, t0: float, t1: float, title: str):
     ax_p.plot(t[sel] - t0, np.degrees(traces["body/pitch"][sel]), color="k", lw=1.2)
     ax_p.axhline(0, color="0.6", lw=0.6)
     ax_p.set_ylabel("pitch [deg]\n(+ nose-down)")
-    ax_p.set_xlabel("time [s]")
+    load = traces["legs/load"][sel]
+    for leg, j in ROW_ORDER:
+        ax_l.plot(t[sel] - t0, load[:, j], color=LEG_COLOURS[leg], lw=1.0)
+    top = np.percentile(load, 99) if load.size else 1.0
+    ax_l.set_ylim(-0.05 * top, 1.1 * top)
+    ax_l.set_ylabel("foot load [N]")
+    ax_l.set_xlabel("time [s]")
 
 
 def gait_gallery(examples: list[tuple[str, dict, float, float]], path: Path) -> list[Path]:
     """One column per gait: (title, traces, t0, t1)."""
     n = len(examples)
-    fig, axes = plt.subplots(3, n, figsize=(3.4 * n, 6.2), squeeze=False, sharey="row",
-                             gridspec_kw={"height_ratios": [1, 1, 1]})
+    fig, axes = plt.subplots(4, n, figsize=(3.4 * n, 8.0), squeeze=False)
     for k, (title, tr, t0, t1) in enumerate(examples):
         gait_panel(axes[:, k], tr, t0, t1, title)
         if k:
             for ax in axes[:, k]:
                 ax.set_ylabel("")
+    for row in axes[:3]:   # flexor, footfall and pitch rows share one scale; the loads span 40-130 N by gait
+        lo = min(ax.get_ylim()[0] for ax in row)
+        hi = max(ax.get_ylim()[1] for ax in row)
+        for ax in row:
+            ax.set_ylim(lo, hi)
     fig.suptitle("Steady gaits with leg-loading feedback (cf. paper Fig. 3)", fontsize=11)
     fig.tight_layout()
     return save(fig, path)
