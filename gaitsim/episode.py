@@ -119,7 +119,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
                 break
             state, cmd = control_step(state, sen, params, dt)
             # the loads are recorded as means over the steps since the last sample: a rigid landing's
-            # 1-2 ms spike, sampled every few steps, would alias (means per foot off by up to 17%)
+            # 1-2 ms spike, sampled at one step in four, aliases (the mean load off by up to 17%: docs/hdf5.md)
             n_acc += 1
             load_acc = [a + x for a, x in zip(load_acc, sen.load)]
             fed_acc = [a + x for a, x in zip(fed_acc, state.load_filtered)]

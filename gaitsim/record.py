@@ -25,8 +25,10 @@ TRACES = {
     "body/pitch": (False, "f8", "rad", "torso pitch, positive nose-down (as in the paper)"),
     "body/vx": (False, "f8", "m/s", "torso forward velocity"),
     "body/speed_target": (False, "f8", "m/s", "target speed selecting the speed parameters"),
-    "legs/load": (True, "f8", "N", "foot load: sum of foot-ground contact normal forces (raw), mean over the physics steps since the previous sample"),
-    "legs/load_feedback": (True, "f8", "N", "foot load as fed to the CPG (after the optional low-pass), mean over the physics steps since the previous sample"),
+    "legs/load": (True, "f8", "N", "foot load: sum of foot-ground contact normal forces (raw), "
+                  "mean over the physics steps since the previous sample"),
+    "legs/load_feedback": (True, "f8", "N", "foot load as fed to the CPG (after the optional low-pass), "
+                           "mean over the physics steps since the previous sample"),
     "legs/contact": (True, "?", "", "foot touches the ground"),
     "legs/swing": (True, "?", "", "CPG phase: swing while the flexor output y_f > 0"),
     "legs/hip_angle": (True, "f8", "rad", "hip joint angle relative to the torso, positive = leg forward"),
