@@ -4,6 +4,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from operator import add
 from pathlib import Path
 
 import numpy as np
@@ -98,7 +99,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         state = initial_controller_state(cfg)
         params = control_params(cfg, cfg.speed_at(0.0))
         status, reason, t = "ok", "", 0.0
-        n_acc, load_acc, fed_acc = 0, [0.0] * 4, [0.0] * 4   # steps and load sums since the last sample
+        n_acc, load_acc, fed_acc = 0, (0.0,) * 4, (0.0,) * 4   # steps and load sums since the last sample
         t0 = time.perf_counter()
         step = 0
         for step in range(n_steps):
@@ -121,8 +122,8 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
             # the loads are recorded as means over the steps since the last sample: a rigid landing's
             # 1-2 ms spike, sampled at one step in four, aliases (the mean load off by up to 17%: docs/hdf5.md)
             n_acc += 1
-            load_acc = [a + x for a, x in zip(load_acc, sen.load)]
-            fed_acc = [a + x for a, x in zip(fed_acc, state.load_filtered)]
+            load_acc = tuple(map(add, load_acc, sen.load))
+            fed_acc = tuple(map(add, fed_acc, state.load_filtered))
             if step % every == 0:
                 r = buf.n
                 d["time"][r] = t
@@ -130,7 +131,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
                 d["body/speed_target"][r] = cfg.speed_at(t) if varies else cfg.speed
                 d["legs/load"][r] = [a / n_acc for a in load_acc]
                 d["legs/load_feedback"][r] = [a / n_acc for a in fed_acc]
-                n_acc, load_acc, fed_acc = 0, [0.0] * 4, [0.0] * 4
+                n_acc, load_acc, fed_acc = 0, (0.0,) * 4, (0.0,) * 4
                 d["legs/contact"][r] = sen.contact
                 d["legs/swing"][r] = cmd.swing
                 d["legs/hip_angle"][r] = sen.hip
