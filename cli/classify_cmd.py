@@ -113,6 +113,12 @@ def classify(
             fail(f"--table {table_out}: {exc.strerror or exc}; not written", EXIT_FAILED)
         typer.echo(f"wrote {table_out}")
     n_files = len(files) + sum(len(d) for d in sweep_rows)
+    if "load_record" in df and not timeline:
+        old = int((df["load_record"] == "sampled").sum())
+        if old:
+            warn(f"{old} of {len(df)} episodes were recorded before the loads were averaged between samples "
+                 "(no physics.load_record): their load_diff_* figures come from one physics step per sample "
+                 "and may be aliased by landing spikes (docs/hdf5.md); rerun them to compare")
     if skipped:
         warn(f"{skipped} of {n_files} files skipped")
         raise typer.Exit(EXIT_FAILED)

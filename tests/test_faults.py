@@ -1,7 +1,10 @@
 """Faults during a run, output safety, classify on bad files, determinism (issue 5)."""
 from __future__ import annotations
 
+import csv
 import errno
+import io
+import json
 import math
 import os
 import signal
@@ -247,6 +250,24 @@ def test_classify_skips_bad_files_names_them_and_counts(tmp_path, episode_file):
     assert f"warning: skipped {shaped}: datasets ['legs/load'] do not have the documented shape" in warned
     assert err[-1] == "warning: 4 of 6 files skipped"
     assert "Traceback" not in warned
+
+
+def test_classify_warns_about_files_whose_loads_were_sampled(tmp_path, episode_file):
+    """A file from before the loads were recorded as interval means (no physics.load_record) is classified,
+    with one warning that its load differences may be aliased; a current file gets none."""
+    old = tmp_path / "old.h5"
+    old.write_bytes(episode_file.read_bytes())
+    with h5py.File(old, "a") as f:
+        physics = json.loads(f.attrs["physics"])
+        del physics["load_record"]
+        f.attrs["physics"] = json.dumps(physics)
+    code, stdout, err = invoke("classify", episode_file, old, "--format", "csv")
+    assert code == 0
+    rows = list(csv.DictReader(io.StringIO(stdout)))
+    assert [r["load_record"] for r in rows] == ["interval mean", "sampled"]
+    assert sum("1 of 2 episodes were recorded before the loads were averaged" in e for e in err) == 1
+    code, _, err = invoke("classify", episode_file)
+    assert code == 0 and not any("recorded before the loads" in e for e in err)
 
 
 def test_damaged_files_are_episode_file_errors(tmp_path, episode_file):

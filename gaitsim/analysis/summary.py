@@ -97,7 +97,9 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     time = traces["time"]
     sel = time >= a.warmup
     row = {"name": attrs.get("name", ""), "seed": int(attrs.get("seed", -1)), "status": attrs.get("status", "?"),
-           "end_time": float(attrs.get("end_time", time[-1] if len(time) else 0.0))}
+           "end_time": float(attrs.get("end_time", time[-1] if len(time) else 0.0)),
+           # how legs/load was recorded: files made before the interval means hold samples (docs/hdf5.md)
+           "load_record": (attrs.get("physics") or {}).get("load_record", "sampled")}
     target = traces["body/speed_target"]
     row["speed_target"] = float(target[sel].mean()) if sel.any() else float("nan")
     if sel.sum() < 10:
