@@ -11,7 +11,7 @@ controller commanded it one step earlier, its positive part (an extensor pulls, 
 back). Standing it carries the body's weight less the lower leg and foot (about 14.7 N per leg
 against 17.2 N under the foot); it has no 1-2 ms landing spike of the rigid contact, but a transient
 of its own: when the CPG switches a leg to stance the stance PD pushes the retracted leg out, 100-240
-N for 4-12 ms, with the foot still in the air, and in swing it is often a few N above zero. So two
+N (above 50 N for 4-7 ms), with the foot still in the air, and in swing it is often a few N above zero. So two
 forms are run: the force as it is (``extensor``), and the force only while the foot touches the
 ground (``extensor in contact``), which drops the push in the air.
 
