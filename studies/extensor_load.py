@@ -32,7 +32,6 @@ from multiprocessing import get_context
 
 import pandas as pd
 
-import gaitsim.episode as episode
 from gaitsim.controller import ControllerState, control_step
 
 STANDING = 17.17 / 14.72    # foot load / extensor force per leg, standing (7.0 kg vs 6.0 kg above the knee)
@@ -59,13 +58,9 @@ def extensor_step(in_contact: bool = False):
 
 def run(job: tuple[str, str | None, float, int, float]) -> dict:
     name, signal, k2, seed, speed = job
-    from quick import run_overrides  # studies/ is the script's folder, hence on sys.path
-    if signal:
-        episode.control_step = extensor_step(signal == "contact")   # in this (worker) process only
-    try:
-        row = run_overrides([f"speed={speed}", f"feedback.k2={k2}", f"seed={seed}", "duration=20"])
-    finally:
-        episode.control_step = control_step
+    from quick import run_with_step  # studies/ is the script's folder, hence on sys.path
+    row = run_with_step(extensor_step(signal == "contact") if signal else None,
+                        [f"speed={speed}", f"feedback.k2={k2}", f"seed={seed}", "duration=20"])
     row.update(variant=name, target=speed, k2=k2)
     return row
 

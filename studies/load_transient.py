@@ -25,7 +25,6 @@ from multiprocessing import get_context
 
 import pandas as pd
 
-import gaitsim.episode as episode
 from gaitsim.controller import ControllerState, control_step
 
 VARIANTS = {"raw": None, "all 5 ms": (0, 1, 2, 3), "fore 5 ms": (0, 1), "hind 5 ms": (2, 3),
@@ -62,12 +61,9 @@ def patched_step(variant):
 
 def run(job: tuple[str, int, float]) -> dict:
     variant_name, seed, speed = job
-    from quick import run_overrides  # studies/ is the script's folder, hence on sys.path
-    episode.control_step = patched_step(VARIANTS[variant_name])   # in this (worker) process only
-    try:
-        row = run_overrides([f"speed={speed}", "feedback.k2=0.07", f"seed={seed}", "duration=20"])
-    finally:
-        episode.control_step = control_step
+    from quick import run_with_step  # studies/ is the script's folder, hence on sys.path
+    row = run_with_step(patched_step(VARIANTS[variant_name]),
+                        [f"speed={speed}", "feedback.k2=0.07", f"seed={seed}", "duration=20"])
     row.update(variant=variant_name)
     return row
 

@@ -34,6 +34,19 @@ def run_overrides(overrides: list[str], config=MODEL) -> dict:
     return summarize(r.traces, r.attrs())
 
 
+def run_with_step(step, overrides: list[str], config=MODEL) -> dict:
+    """``run_overrides`` with the episode loop's controller step replaced by ``step`` (a wrapper of
+    ``gaitsim.controller.control_step``; None: the shipped one), in this process only."""
+    import gaitsim.episode as episode
+    from gaitsim.controller import control_step
+    if step is not None:
+        episode.control_step = step
+    try:
+        return run_overrides(overrides, config)
+    finally:
+        episode.control_step = control_step
+
+
 def job_row(job: dict, overrides: list[str]) -> dict:
     """One 20 s episode of a grid study's ``job`` (its k2 if it has one, target speed, seed) after
     ``overrides``; the summary row with the job's fields added."""

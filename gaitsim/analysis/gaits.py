@@ -82,6 +82,14 @@ class Stride:
         """The lag of ``pair`` ('pair1' or 'pair2'); nan when an onset was missed."""
         return self.lag1 if pair == "pair1" else self.lag2
 
+    def pair_onsets(self, pair: str) -> tuple[float, float] | None:
+        """The swing onsets (fore, hind) of ``pair`` that its lag pairs; None without a lag (an onset
+        missed: the far onset kept in ``onsets`` may then be another stride's)."""
+        if not np.isfinite(self.lag(pair)):
+            return None
+        fore, hind = PAIRS[pair]
+        return self.onsets[fore], self.onsets[hind]
+
     @property
     def rf_phase(self) -> float:
         """RF's swing onset within the LF stride, in [0, 1): 0.5 when the fore legs alternate."""

@@ -55,11 +55,11 @@ def pair_handovers(traces: dict, strides_: list) -> list[dict]:
     for s in strides_:
         row = {}
         for name, (fore, hind) in PAIRS.items():
-            t_f, t_h = s.onsets[fore], s.onsets[hind]
             row[name] = ("none", "none", float("nan"))
-            # no lag (an onset missed): the far onset kept in s.onsets may be another stride's
-            if not (np.isfinite(t_f) and np.isfinite(t_h) and np.isfinite(s.lag(name))):
+            on = s.pair_onsets(name)
+            if on is None:
                 continue
+            t_f, t_h = on
             first, leg, t = ("fore", fore, t_f) if t_f <= t_h else ("hind", hind, t_h)
             hit = last_touchdown(td, leg, t, within=s.period)
             if hit is not None:

@@ -50,9 +50,8 @@ def stride_tilts(traces: dict, strides_: list, late: float, threshold: float) ->
     for s in strides_:
         row = {}
         for name, (fore, hind) in PAIRS.items():
-            # no lag (an onset missed): the far onset kept in s.onsets may be another stride's
-            w = (pair_window(ends[fore], ends[hind], s.onsets[fore], s.onsets[hind])
-                 if np.isfinite(s.lag(name)) else None)
+            on = s.pair_onsets(name)
+            w = pair_window(ends[fore], ends[hind], *on) if on is not None else None
             p = dl = np.nan
             if w is not None:
                 t0, t1 = w
