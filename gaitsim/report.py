@@ -388,7 +388,7 @@ def build_report(name: str, out: str | Path) -> Path:
     if not const.empty:  # a sweep of ramps only has no gait-vs-speed figures
         made += figures.gait_vs_speed(const, out / "fig_gait_vs_speed")
         made += figures.pitch_amplitude_vs_speed(const, out / "fig_pitch_amplitude")
-    examples = []
+    examples, movies = [], []   # movies: the command that animates each example (gaitsim.animation)
     for g in GAITS:
         cand = fb[(fb.gait == g) & fb.steady.astype(bool)]
         if cand.empty:
@@ -398,6 +398,8 @@ def build_report(name: str, out: str | Path) -> Path:
         win = _example_window(traces, attrs, g)
         if win:
             examples.append((f"{g} at {best.speed:.2f} m/s (seed {best.seed})", traces, *win))
+            movies.append(f"- {g} at {best.speed:.2f} m/s (seed {best.seed}): `gaitsim animate {out / best.file} "
+                          f"--start {win[0]:.2f} --duration {win[1] - win[0]:.2f}`")
     if examples:
         made += figures.gait_gallery(examples, out / "fig_gaits")
     for r in ramps:
@@ -463,7 +465,9 @@ def build_report(name: str, out: str | Path) -> Path:
               f"{a.late_stance:.0%} of each pair's stance, level if |pitch| < {a.tilt_threshold} rad "
               f"(see docs/analysis.md).", "",
               ] + (["## Lean probes (a steady push on the torso; not in the tables above)", "", lean_md]
-                   if lean_md else []) + [
+                   if lean_md else []) + (
+              ["## Movies", "", "The four strides of each gait drawn in `fig_gaits`, as a stick-figure movie "
+               "(a GIF beside the episode file; `gaitsim animate --help`):", "", *movies, ""] if movies else []) + [
               "## Figures", ""] + [f"![{p.stem}]({p.name})" for p in made if p.suffix == ".png"]
     (out / "report.md").write_text("\n".join(report) + "\n")
     return out / "report.md"

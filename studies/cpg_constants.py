@@ -2,6 +2,7 @@
 
     python studies/cpg_constants.py gaits [--csv F]   # k2 = 0.07, seeds 0-1, twelve speeds
     python studies/cpg_constants.py k2_0  [--csv F]   # k2 = 0, seed 0: does it still trot everywhere?
+    python studies/cpg_constants.py weak_k2_0 | weak | weak_top  # weaker couplings: a 1:1 body rhythm without feedback?
 
 The Matsuoka constants (Ta, beta, the coupling weights a, b) and the hip-angle feedback gain k1 are
 `[supp?]` values, copied by a third party, and fixed at every speed. A split of a diagonal pair is
@@ -45,6 +46,13 @@ GRIDS = {   # settings, k2 (one or a list), seeds, target speeds
     # a = -0.4 (cand5 of docs/reproduction.md) against the shipped -0.3 on held-out initial states
     "a04_held_out": (["cpg.a=-0.3", "cpg.a=-0.4"], 0.07, list(range(12, 30)), [1.4, 1.55, 1.6, 1.65, 2.7]),
     "band": (STRONGER, 0.07, [0, 1, 2, 3], [1.4, 1.48, 1.6, 1.7, 1.85, 2.0, 2.1]),
+    # weaker couplings free the two pairs' timing (session 16, gap 1): a 1:1 body rhythm without feedback?
+    "weak_k2_0": (["shipped", "cpg.a=-0.2 cpg.b=-0.8", "cpg.a=-0.1 cpg.b=-0.8", "cpg.a=-0.1 cpg.b=-0.5", "cpg.a=-0.1 cpg.b=-0.3"],
+                  0.0, [0, 1, 2], [0.23, 0.74, 1.08, 1.3, 1.48, 1.85, 2.26, 2.7]),
+    "weak": (["cpg.a=-0.1 cpg.b=-0.8", "cpg.a=-0.1 cpg.b=-0.3"], 0.07, [0, 1], SPEEDS),
+    # ... and a stiffer stance leg at the two top points, to move that resonance to the top
+    "weak_top": ([f"cpg.a={a} speed_map.6.stance_length_kp={k} speed_map.7.stance_length_kp={k}"
+                  for a in (-0.4, -0.1) for k in (2500, 3500, 5000, 7000)], 0.0, [0], [2.26, 2.7]),
     "k2_0": (SETTINGS + ["feedback.k1=2.5", "feedback.k1=3.5"], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]),
 }
 

@@ -1,4 +1,6 @@
 """The paper report builds from a (tiny) sweep: tables and figures exist and say what they should."""
+from pathlib import Path
+
 import pandas as pd
 import pytest
 
@@ -54,6 +56,14 @@ def test_tiny_paper_sweep_builds_the_report(tmp_path):
         if len(cells) > col and cells[1] in set(fb.gait):
             assert int(cells[col]) == int((fb.steady & (fb.gait == cells[1])).sum()), line
     assert (out / "fig_gait_vs_speed.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # each gait drawn in fig_gaits gets the command that animates its strides, on a file that is there
+    movies = (out / "report.md").read_text().split("## Movies")[1].split("\n## ")[0]
+    commands = [line.split("`")[1].split() for line in movies.splitlines() if line.startswith("- ")]
+    assert (out / "fig_gaits.png").exists() and commands
+    for cmd in commands:
+        assert cmd[:2] == ["gaitsim", "animate"] and Path(cmd[2]).is_file(), cmd
+        start, duration = float(cmd[cmd.index("--start") + 1]), float(cmd[cmd.index("--duration") + 1])
+        assert start >= 1.0 and duration > 0, cmd   # after the warm-up
 
 
 def test_report_survives_a_ramp_that_falls_before_its_first_stride(tmp_path):

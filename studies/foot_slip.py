@@ -1,0 +1,100 @@
+"""Do the feet slide on the ground, and does the friction coefficient matter? (session 16)
+
+    python studies/foot_slip.py read results/paper     # the slides in a folder's steady constant-speed episodes
+    python studies/foot_slip.py friction [--csv F]     # the medium-speed trot and canter band at other frictions
+    python studies/foot_slip.py band [--csv F]         # the canter band (1.48-1.75 m/s, seeds 0-3) at 0.8-2.0
+
+A foot is a rigid sphere on the end of the leg, so a foot that does not slide rolls: its centre moves by
+-radius x the leg's world rotation. What is left is the slide (gaitsim.analysis.kinematics.foot_slides,
+feet placed from the traces to a micrometre of Bullet's own positions). ``read`` gives, per target speed,
+the median slide over one contact of the fore and hind feet (mm, + forward), the part of it in the last
+20% of the contact, and the share of contacts that slid more than 5 mm. ``friction`` reruns 0.74-1.55 m/s
+target (k2 = 0.07 seeds 0-2, k2 = 0 seed 0) with the ground's friction coefficient at 0.6, 1.0 (shipped),
+2.0 and 4.0 (Bullet multiplies it by the foot's 1.0): the gait, duty factor, flight and the slides.
+``band`` the canter band's target speeds 1.48-1.75 m/s, k2 = 0.07, seeds 0-3, at 0.8, 1.0, 1.5 and 2.0.
+"""
+from __future__ import annotations
+
+import itertools
+import sys
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from gaitsim.analysis.kinematics import foot_slides, skeleton_of
+from gaitsim.record import read_episode
+
+FORE, HIND = (0, 1), (2, 3)        # column order LF, RF, LH, RH
+WARMUP = 5.0                       # s, as the analysis' warm-up
+
+
+def slide_row(traces: dict, attrs: dict) -> dict:
+    """Median slide per contact (mm) of the fore and hind feet, its last-20% part, and the share > 5 mm."""
+    d = pd.DataFrame(foot_slides(traces, skeleton_of(attrs), t_from=WARMUP))
+    row = {}
+    for name, legs in (("fore", FORE), ("hind", HIND)):
+        x = d[d.leg.isin(legs)] if not d.empty else d
+        row[f"{name}_slide_mm"] = 1000 * x.slide.median() if len(x) else np.nan
+        row[f"{name}_late_mm"] = 1000 * x.slide_late.median() if len(x) else np.nan
+        row[f"{name}_over_5mm"] = float((x.slide.abs() > 0.005).mean()) if len(x) else np.nan
+    return row
+
+
+def read(folder: Path) -> pd.DataFrame:
+    summary = pd.read_csv(folder / "summary.csv")
+    keep = (summary.status == "ok") & ~summary.ramp.astype(bool) & summary.push.fillna(0).eq(0)
+    rows = []
+    for _, e in summary[keep].iterrows():
+        traces, attrs = read_episode(folder / e.file)
+        rows.append({"k2": e.k2, "target": e.speed_target, "gait": e.gait, "seed": e.seed,
+                     **slide_row(traces, attrs)})
+    df = pd.DataFrame(rows)
+    return df.groupby(["k2", "target"]).agg(
+        episodes=("seed", "size"), gaits=("gait", lambda g: " ".join(f"{k} {v}" for k, v in g.value_counts().items())),
+        **{c: (c, "median") for c in df.columns if c.endswith(("_mm", "_5mm"))}).reset_index()
+
+
+def one_friction(job: dict) -> dict:
+    from gaitsim.analysis import summarize
+    from gaitsim.config import load_config
+    from gaitsim.episode import run_episode
+    model = Path(__file__).resolve().parents[1] / "configs" / "model.yaml"
+    res = run_episode(load_config(model, ["duration=20", f"speed={job['target']}", f"seed={job['seed']}",
+                                          f"feedback.k2={job['k2']}", f"physics.ground_friction={job['mu']}"]))
+    s = summarize(res.traces, res.attrs())
+    keep = ("status", "speed", "gait", "steady", "duty_factor", "flight_fraction", "lag1", "lag2")
+    return {**job, **{k: s[k] for k in keep}, **slide_row(res.traces, res.attrs())}
+
+
+GRIDS = {   # ground friction coefficients, target speeds, (k2, seeds) pairs
+    "friction": ((0.6, 1.0, 2.0, 4.0), (0.74, 1.08, 1.3, 1.55), ((0.07, (0, 1, 2)), (0.0, (0,)))),
+    "band": ((0.8, 1.0, 1.5, 2.0), (1.48, 1.55, 1.6, 1.65, 1.75), ((0.07, (0, 1, 2, 3)),)),
+}
+
+
+def friction(grid: str, csv: str | None) -> pd.DataFrame:
+    mus, targets, k2_seeds = GRIDS[grid]
+    jobs = [dict(mu=mu, target=t, k2=k2, seed=s) for mu, t in itertools.product(mus, targets)
+            for k2, seeds in k2_seeds for s in seeds]
+    with get_context("spawn").Pool(2) as pool:
+        df = pd.DataFrame(pool.map(one_friction, jobs, chunksize=2))
+    if csv:
+        df.to_csv(csv, index=False)
+    df["g"] = df.gait.where(df.steady.astype(bool), "~" + df.gait.astype(str)).where(df.status == "ok", "FELL")
+    return df.groupby(["k2", "target", "mu"]).agg(
+        gaits=("g", " ".join), speed=("speed", "median"), duty=("duty_factor", "median"),
+        flight=("flight_fraction", "median"), fore_slide_mm=("fore_slide_mm", "median"),
+        hind_slide_mm=("hind_slide_mm", "median")).reset_index()
+
+
+if __name__ == "__main__":
+    pd.set_option("display.width", 250, "display.max_rows", 200, "display.max_colwidth", 60)
+    if len(sys.argv) >= 3 and sys.argv[1] == "read":
+        print(read(Path(sys.argv[2])).to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+    elif len(sys.argv) >= 2 and sys.argv[1] in GRIDS:
+        csv = sys.argv[sys.argv.index("--csv") + 1] if "--csv" in sys.argv else None
+        print(friction(sys.argv[1], csv).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    else:
+        sys.exit(__doc__)
