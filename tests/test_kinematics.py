@@ -79,3 +79,10 @@ def test_a_rolling_foot_has_not_slid_and_a_dragged_one_has(monkeypatch):
     (c,) = foot_slides(traces, sk)
     assert c["slide"] == pytest.approx(0.02, abs=1e-9)
     assert c["slide_late"] == pytest.approx(0.02, abs=1e-9)
+
+
+def test_a_file_without_its_urdf_gets_the_configs_body(trot_with_bullet_feet):
+    _, attrs, _ = trot_with_bullet_feet
+    stored = skeleton_of(attrs)
+    assert stored.hips["LF"] == pytest.approx((0.12, 0.0)) and stored.foot_radius == pytest.approx(0.01)
+    assert skeleton_of({"config": attrs["config"]}) == stored      # older files carry no urdf_text
