@@ -20,7 +20,6 @@ import sys
 from multiprocessing import get_context
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from gaitsim.analysis.kinematics import foot_slides, skeleton_of
@@ -32,13 +31,14 @@ WARMUP = 5.0                       # s, as the analysis' warm-up
 
 def slide_row(traces: dict, attrs: dict) -> dict:
     """Median slide per contact (mm) of the fore and hind feet, its last-20% part, and the share > 5 mm."""
-    d = pd.DataFrame(foot_slides(traces, skeleton_of(attrs), t_from=WARMUP))
+    d = pd.DataFrame(foot_slides(traces, skeleton_of(attrs), t_from=WARMUP),
+                     columns=["leg", "time", "duration", "slide", "slide_late"])   # no contact (a fall): NaN
     row = {}
     for name, legs in (("fore", FORE), ("hind", HIND)):
-        x = d[d.leg.isin(legs)] if not d.empty else d
-        row[f"{name}_slide_mm"] = 1000 * x.slide.median() if len(x) else np.nan
-        row[f"{name}_late_mm"] = 1000 * x.slide_late.median() if len(x) else np.nan
-        row[f"{name}_over_5mm"] = float((x.slide.abs() > 0.005).mean()) if len(x) else np.nan
+        x = d[d.leg.isin(legs)]
+        row[f"{name}_slide_mm"] = 1000 * x.slide.median()
+        row[f"{name}_late_mm"] = 1000 * x.slide_late.median()
+        row[f"{name}_over_5mm"] = (x.slide.abs() > 0.005).mean()
     return row
 
 

@@ -87,12 +87,10 @@ def hip_positions(traces: dict, sk: Skeleton) -> np.ndarray:
 def foot_positions(traces: dict, sk: Skeleton) -> np.ndarray:
     """World foot-centre positions, T x 4 x 2: each hip plus its leg, ``length`` along the hip angle
     (foot forward for a positive angle), turned with the torso."""
-    hips = hip_positions(traces, sk)
     theta, length = traces["legs/hip_angle"], traces["legs/length"]
-    pitch = traces["body/pitch"][:, None]
-    lx, lz = length * np.sin(theta), -length * np.cos(theta)          # in the torso frame
-    c, s = np.cos(pitch), np.sin(pitch)
-    return hips + np.stack([c * lx + s * lz, -s * lx + c * lz], axis=-1)
+    # the leg in the torso frame, turned with the torso (to_world about the origin)
+    dx, dz = to_world(0.0, 0.0, traces["body/pitch"][:, None], length * np.sin(theta), -length * np.cos(theta))
+    return hip_positions(traces, sk) + np.stack([dx, dz], axis=-1)
 
 
 def leg_angles(traces: dict) -> np.ndarray:
