@@ -3,7 +3,7 @@
     python studies/cpg_constants.py gaits [--csv F]   # k2 = 0.07, seeds 0-1, twelve speeds
     python studies/cpg_constants.py k2_0  [--csv F]   # k2 = 0, seed 0: does it still trot everywhere?
     python studies/cpg_constants.py weak_k2_0 | weak | weak_top  # weaker couplings: a 1:1 body rhythm without feedback?
-    python studies/cpg_constants.py theta0 | theta0_k2_0 | theta0_slow  # the hip feedback's reference angle
+    python studies/cpg_constants.py theta0 | theta0_k2_0 | theta0_slow | k1_theta0  # the hip feedback's reference angle
 
 The Matsuoka constants (Ta, beta, the coupling weights a, b) and the hip-angle feedback gain k1 are
 `[supp?]` values, copied by a third party, and fixed at every speed. A split of a diagonal pair is
@@ -60,6 +60,9 @@ GRIDS = {   # settings, k2 (one or a list), seeds, target speeds
     "theta0_k2_0": ([f"feedback.theta0={t}" for t in (-0.10, -0.18, -0.262, -0.35)], 0.0, [0], [0.23, 1.08, 1.55, 2.7]),
     "theta0_slow": ([f"feedback.theta0={t}" for t in (-0.30, -0.35, -0.40, -0.45, -0.50)], [0.07, 0.0], list(range(6)),
                     [0.23]),
+    # a smaller k1 runs the trot nose-up, a more negative theta0 nose-down: together, a stronger DS-walk and a level trot?
+    "k1_theta0": ([f"feedback.k1={k} feedback.theta0={t}" for k in (2.5, 2.75, 3.0) for t in (-0.262, -0.32, -0.38)],
+                  0.07, [0, 1, 2, 3], [0.23, 1.08, 1.55, 2.7]),
     "k2_0": (SETTINGS + ["feedback.k1=2.5", "feedback.k1=3.5"], 0.0, [0], [0.23, 0.74, 1.08, 1.48, 1.85, 2.26, 2.7]),
 }
 
