@@ -17,6 +17,7 @@ def animate(
     duration: float = typer.Option(2.0, help="simulated seconds shown"),
     fps: int = typer.Option(25, help="frames per second of the movie"),
     slowdown: float = typer.Option(4.0, help="how many times slower than real time it plays"),
+    dpi: int = typer.Option(100, help="resolution: the 7 x 4.2 inch figure is 700 x 420 pixels at 100"),
 ) -> None:
     """Draw a recorded episode as a stick-figure movie with its footfalls (the paper's Movie 1)."""
     from gaitsim.analysis.kinematics import BodyShapeError
@@ -28,7 +29,7 @@ def animate(
     out = out or path.with_suffix(".gif")
     check_output_path(out, "--out", "movie.gif")
     try:
-        write_movie(path, out, start=start, duration=duration, fps=fps, slowdown=slowdown)
+        write_movie(path, out, start=start, duration=duration, fps=fps, slowdown=slowdown, dpi=dpi)
     except (AnimationError, BodyShapeError, EpisodeFileError) as exc:
         fail(str(exc))
     except OSError as exc:

@@ -61,8 +61,8 @@ def animate(path: str | Path, out: str | Path, start: float | None = None, durat
     from gaitsim.record import read_episode
 
     out = Path(out)
-    if not slowdown > 0 or not fps >= 1:
-        raise AnimationError(f"fps {fps} and slowdown {slowdown:g}: expected fps >= 1 and slowdown > 0")
+    if not slowdown > 0 or not fps >= 1 or not dpi >= 10:
+        raise AnimationError(f"fps {fps}, slowdown {slowdown:g}, dpi {dpi}: expected fps >= 1, slowdown > 0, dpi >= 10")
     writer = _writer(out, fps)
     traces, attrs = read_episode(path)
     time = traces["time"]

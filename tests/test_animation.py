@@ -47,6 +47,7 @@ def test_cli_writes_a_whole_gif(trot, tmp_path):
     (["--start", "99"], "outside the episode"),
     (["--out", "{tmp}/m.avi"], "unknown movie format"),
     (["--duration", "-1"], "positive"),
+    (["--fps", "0"], "expected fps >= 1"),
 ])
 def test_cli_bad_request_exits_2_and_writes_nothing(trot, tmp_path, args, message):
     _, _, path = trot
