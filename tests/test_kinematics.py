@@ -86,3 +86,20 @@ def test_a_file_without_its_urdf_gets_the_configs_body(trot_with_bullet_feet):
     stored = skeleton_of(attrs)
     assert stored.hips["LF"] == pytest.approx((0.12, 0.0)) and stored.foot_radius == pytest.approx(0.01)
     assert skeleton_of({"config": attrs["config"]}) == stored      # older files carry no urdf_text
+
+
+def test_summary_names_the_medium_trots_foot_drag(trot_with_bullet_feet):
+    """The 1.08 m/s trot's feet are dragged forward at the end of each stance (1-2 cm): the summary's
+    foot_slide_* say so, as the medians of foot_slides after the warm-up."""
+    from gaitsim.analysis import summarize
+    from gaitsim.analysis.summary import _analysis_config
+    traces, attrs, _ = trot_with_bullet_feet
+    a = _analysis_config(attrs)
+    a.warmup = 3.0
+    row = summarize(traces, attrs, a)
+    slides = foot_slides(traces, skeleton_of(attrs), t_from=3.0)
+    fore = [c["slide"] for c in slides if c["leg"] in (0, 1)]
+    hind = [c["slide"] for c in slides if c["leg"] in (2, 3)]
+    assert row["foot_slide_fore"] == pytest.approx(np.median(fore))
+    assert row["foot_slide_hind"] == pytest.approx(np.median(hind))
+    assert 0.005 < row["foot_slide_fore"] < 0.05 and 0.005 < row["foot_slide_hind"] < 0.05

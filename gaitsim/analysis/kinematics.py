@@ -63,6 +63,8 @@ def skeleton_of(attrs: dict) -> Skeleton:
     """The skeleton of the body an episode file was made with (its stored URDF, else the bundled body
     or the config's ``model.geometry``)."""
     text = attrs.get("urdf_text")
+    if not text and "config" not in attrs:
+        raise BodyShapeError("the episode names no body (neither urdf_text nor config)")
     if not text:
         import yaml
 

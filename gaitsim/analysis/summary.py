@@ -160,7 +160,23 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
         row[f"tilt_{name}"] = Counter(states).most_common(1)[0][0] if states else "none"
         row[f"pitch_{name}"] = _median([r[2 + k] for r in tilts])
         row[f"load_diff_{name}"] = _median([r[4 + k] for r in tilts])
+    row.update(_foot_slides(traces, attrs, a.warmup))
     return row
+
+
+def _foot_slides(traces: dict, attrs: dict, t_from: float) -> dict:
+    """Median slide of one contact (m, + forward) of the fore and of the hind feet after ``t_from``
+    (kinematics.foot_slides; NaN without the legs' angles and lengths or a gaitsim quadruped's body)."""
+    from gaitsim.analysis.kinematics import BodyShapeError, foot_slides, skeleton_of
+    slides = []
+    if "legs/hip_angle" in traces and "legs/length" in traces:
+        try:
+            slides = foot_slides(traces, skeleton_of(attrs), t_from=t_from)
+        except BodyShapeError:
+            pass
+    from gaitsim import LEGS
+    return {f"foot_slide_{end}": _median([c["slide"] for c in slides if LEGS[c["leg"]].endswith(end[0].upper())])
+            for end in ("fore", "hind")}
 
 
 def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None) -> list[dict]:
