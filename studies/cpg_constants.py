@@ -2,7 +2,7 @@
 
     python studies/cpg_constants.py gaits [--csv F]   # k2 = 0.07, seeds 0-1, twelve speeds
     python studies/cpg_constants.py k2_0  [--csv F]   # k2 = 0, seed 0: does it still trot everywhere?
-    python studies/cpg_constants.py weak_k2_0 | weak | weak_top  # weaker couplings: a 1:1 body rhythm without feedback?
+    python studies/cpg_constants.py weak_k2_0 | weak | weak_top | stiff_top  # weaker couplings: a 1:1 body rhythm without feedback?
     python studies/cpg_constants.py theta0 | theta0_k2_0 | theta0_slow | k1_theta0  # the hip feedback's reference angle
 
 The Matsuoka constants (Ta, beta, the coupling weights a, b) and the hip-angle feedback gain k1 are
@@ -54,6 +54,9 @@ GRIDS = {   # settings, k2 (one or a list), seeds, target speeds
     # ... and a stiffer stance leg at the two top points, to move that resonance to the top
     "weak_top": ([f"cpg.a={a} speed_map.6.stance_length_kp={k} speed_map.7.stance_length_kp={k}"
                   for a in (-0.4, -0.1) for k in (2500, 3500, 5000, 7000)], 0.0, [0], [2.26, 2.7]),
+    # the shipped couplings with the top point's stance leg alone stiffer (the pitch resonance moved to the top?)
+    "stiff_top": ([f"speed_map.7.stance_length_kp={k}" for k in (2500, 5000, 7000, 9000, 11000)], [0.0, 0.07],
+                  [0, 1, 2, 3], [2.4, 2.7]),
     # the hip feedback's reference angle theta0 (recovered -0.262 rad): a leg swept behind it is pushed into
     # swing, so it sets how far back the stance goes, and with it the slow posture (session 16, gap 4)
     "theta0": ([f"feedback.theta0={t}" for t in (-0.10, -0.18, -0.262, -0.35)], 0.07, [0, 1, 2], [0.23, 1.08, 1.55, 2.7]),
