@@ -16,9 +16,7 @@ body and k2 as shipped.
 """
 from __future__ import annotations
 
-import itertools
-
-from quick import job_row, run_study, study_args  # studies/ is the script's folder, hence on sys.path
+from quick import run_grid_study  # studies/ is the script's folder, hence on sys.path
 
 SETTINGS = ["shipped", "feedback.k1=2", "feedback.k1=4", "feedback.k1=5",
             "cpg.a=-0.2", "cpg.a=-0.5", "cpg.b=-0.6", "cpg.b=-1.0",
@@ -70,13 +68,5 @@ GRIDS = {   # settings, k2 (one or a list), seeds, target speeds
 }
 
 
-def one(job: dict) -> dict:
-    return job_row(job, [] if job["setting"] == "shipped" else job["setting"].split())
-
-
 if __name__ == "__main__":
-    args = study_args(GRIDS)
-    settings, k2s, seeds, speeds = GRIDS[args.grid]
-    k2s = k2s if isinstance(k2s, list) else [k2s]
-    jobs = [dict(setting=c, k2=k, target=t, seed=s) for c, k, t, s in itertools.product(settings, k2s, speeds, seeds)]
-    run_study(one, jobs, ["setting", "k2", "target"], args.csv)
+    run_grid_study(GRIDS)

@@ -1,4 +1,5 @@
-"""Study: the hip PD's fixed constants, one at a time (session 16; never moved before).
+"""Study: the hip PD's fixed constants, one at a time (session 16; the swing hip never moved before, the hip
+damping only in gap 1's probe of 0.2-0.5 N m s/rad).
 
     python studies/pd_constants.py swing_hip [--csv F]    # swing target 1.0 / 1.15 / 1.45 rad, gain 5 / 10 N m/rad
     python studies/pd_constants.py hip_damping [--csv F]  # stance and swing hip damping 0.5 / 2 N m s/rad
@@ -8,14 +9,12 @@ The swing hip drives the swinging leg forward towards 1.312 rad (75 deg) with 7.
 at every speed; not one of the paper's seven speed parameters). How far forward a leg swings sets where its
 foot lands, so these set the touchdown angle, the stride and perhaps the posture the tilt rule reads.
 The hip damping (1 N m s/rad in both phases, `[supp?]`) is what turns the stance hip's torque forward at the
-end of the medium trot's stance, where the feet are dragged (docs/analysis.md). Both grids: k2 = 0.07 and 0,
-seeds 0-2, at 0.23, 1.08, 1.55 and 2.7 m/s. Rows as in cpg_constants.py: each setting's gaits by seed and medians.
+end of the medium trot's stance, where the feet are dragged (docs/analysis.md). swing_hip and hip_damping:
+k2 = 0.07 and 0, seeds 0-2, at 0.23, 1.08, 1.55 and 2.7 m/s. Rows as in cpg_constants.py: each setting's gaits by seed and medians.
 """
 from __future__ import annotations
 
-import itertools
-
-from quick import job_row, run_study, study_args
+from quick import run_grid_study
 
 SETTINGS = ["shipped", "pd.swing.hip_target=1.0", "pd.swing.hip_target=1.15", "pd.swing.hip_target=1.45",
             "pd.swing.hip_kp=5", "pd.swing.hip_kp=10"]
@@ -29,12 +28,5 @@ GRIDS = {   # settings, k2 values, seeds, target speeds
 }
 
 
-def one(job: dict) -> dict:
-    return job_row(job, [] if job["setting"] == "shipped" else job["setting"].split())
-
-
 if __name__ == "__main__":
-    args = study_args(GRIDS)
-    settings, k2s, seeds, speeds = GRIDS[args.grid]
-    jobs = [dict(setting=c, k2=k, target=t, seed=s) for c, k, t, s in itertools.product(settings, k2s, speeds, seeds)]
-    run_study(one, jobs, ["setting", "k2", "target"], args.csv)
+    run_grid_study(GRIDS)

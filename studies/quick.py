@@ -56,6 +56,23 @@ def job_row(job: dict, overrides: list[str]) -> dict:
     return row
 
 
+def setting_row(job: dict) -> dict:
+    """``job_row`` for a grid study's job whose ``setting`` is a space-separated override set ('shipped': none)."""
+    return job_row(job, [] if job["setting"] == "shipped" else job["setting"].split())
+
+
+def run_grid_study(grids: dict) -> None:
+    """The command line of a study of override settings: ``grids`` maps a name to (settings, k2 or a list of
+    k2 values, seeds, target speeds); every combination is one 20 s episode (``setting_row``), printed by
+    ``run_study`` one line per setting, k2 and target."""
+    import itertools
+    args = study_args(grids)
+    settings, k2s, seeds, speeds = grids[args.grid]
+    k2s = k2s if isinstance(k2s, list) else [k2s]
+    jobs = [dict(setting=c, k2=k, target=t, seed=s) for c, k, t, s in itertools.product(settings, k2s, speeds, seeds)]
+    run_study(setting_row, jobs, ["setting", "k2", "target"], args.csv)
+
+
 def one(ov: str) -> dict:
     # "@hip-only-map" stands for HIP_ONLY_MAP (it has spaces, so it cannot be typed in one word)
     parts = [HIP_ONLY_MAP if p == "@hip-only-map" else p for p in ov.split()]
