@@ -24,6 +24,7 @@ import pandas as pd
 
 from gaitsim.analysis.kinematics import foot_slides, skeleton_of
 from gaitsim.record import read_episode
+from quick import job_row  # studies/ is the script's folder, hence on sys.path
 
 FORE, HIND = (0, 1), (2, 3)        # column order LF, RF, LH, RH
 WARMUP = 5.0                       # s, as the analysis' warm-up
@@ -57,15 +58,8 @@ def read(folder: Path) -> pd.DataFrame:
 
 
 def one_friction(job: dict) -> dict:
-    from gaitsim.analysis import summarize
-    from gaitsim.config import load_config
-    from gaitsim.episode import run_episode
-    model = Path(__file__).resolve().parents[1] / "configs" / "model.yaml"
-    res = run_episode(load_config(model, ["duration=20", f"speed={job['target']}", f"seed={job['seed']}",
-                                          f"feedback.k2={job['k2']}", f"physics.ground_friction={job['mu']}"]))
-    s = summarize(res.traces, res.attrs())
-    keep = ("status", "speed", "gait", "steady", "duty_factor", "flight_fraction", "lag1", "lag2")
-    return {**job, **{k: s[k] for k in keep}, **slide_row(res.traces, res.attrs())}
+    """One 20 s episode at the job's friction; its summary row (foot_slide_* are the slides' medians)."""
+    return job_row(job, [f"physics.ground_friction={job['mu']}"])
 
 
 GRIDS = {   # ground friction coefficients, target speeds, (k2, seeds) pairs
@@ -85,8 +79,8 @@ def friction(grid: str, csv: str | None) -> pd.DataFrame:
     df["g"] = df.gait.where(df.steady.astype(bool), "~" + df.gait.astype(str)).where(df.status == "ok", "FELL")
     return df.groupby(["k2", "target", "mu"]).agg(
         gaits=("g", " ".join), speed=("speed", "median"), duty=("duty_factor", "median"),
-        flight=("flight_fraction", "median"), fore_slide_mm=("fore_slide_mm", "median"),
-        hind_slide_mm=("hind_slide_mm", "median")).reset_index()
+        flight=("flight_fraction", "median"), fore_slide_mm=("foot_slide_fore", lambda x: 1000 * x.median()),
+        hind_slide_mm=("foot_slide_hind", lambda x: 1000 * x.median())).reset_index()
 
 
 if __name__ == "__main__":

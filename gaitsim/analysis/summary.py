@@ -167,6 +167,7 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
 def _foot_slides(traces: dict, attrs: dict, t_from: float) -> dict:
     """Median slide of one contact (m, + forward) of the fore and of the hind feet after ``t_from``
     (kinematics.foot_slides; NaN without the legs' angles and lengths or a gaitsim quadruped's body)."""
+    from gaitsim import LEGS
     from gaitsim.analysis.kinematics import BodyShapeError, foot_slides, skeleton_of
     slides = []
     if "legs/hip_angle" in traces and "legs/length" in traces:
@@ -174,9 +175,9 @@ def _foot_slides(traces: dict, attrs: dict, t_from: float) -> dict:
             slides = foot_slides(traces, skeleton_of(attrs), t_from=t_from)
         except BodyShapeError:
             pass
-    from gaitsim import LEGS
-    return {f"foot_slide_{end}": _median([c["slide"] for c in slides if LEGS[c["leg"]].endswith(end[0].upper())])
-            for end in ("fore", "hind")}
+    fore = [LEGS[c["leg"]].endswith("F") for c in slides]
+    return {"foot_slide_fore": _median([c["slide"] for c, f in zip(slides, fore) if f]),
+            "foot_slide_hind": _median([c["slide"] for c, f in zip(slides, fore) if not f])}
 
 
 def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None) -> list[dict]:
