@@ -3,7 +3,7 @@
 # from the planes of studies/damped_hip_path.py (session 17): walks on a soft stance hip, the trots along the
 # shallow-target ridge, the canters on a steep target, s falling to 1.25 and the legs to the shipped top's for
 # the gallop (s 1.45 there: canters and gallops mixed, 1.25 / 1.35: gallops in 6 of 6 seeds). Each point's speed is the mean speed measured there with k2 = 0 (seed 0).
-# The sweep: studies/damped_hip.yaml
+# Its main job: studies/damped_hip.yaml
 base: ../configs/model.yaml
 pd:
   stance:

@@ -1,4 +1,5 @@
 """Episodes end to end: the file layout, determinism, every shipped config, a trot."""
+import re
 import subprocess
 import sys
 
@@ -13,7 +14,8 @@ from gaitsim.record import TRACES
 from tests.conftest import ROOT
 
 CONFIGS = sorted((ROOT / "configs").glob("*.yaml")) + sorted((ROOT / "studies").glob("*.yaml"))
-EPISODE_CONFIGS = [p for p in CONFIGS if "sweep" not in p.read_text()]
+# a sweep config is one with a top-level sweep: block (the word in a comment does not make one)
+EPISODE_CONFIGS = [p for p in CONFIGS if not re.search(r"^sweep:", p.read_text(), re.M)]
 
 
 @pytest.fixture(scope="module")
