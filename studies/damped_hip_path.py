@@ -23,12 +23,11 @@ from quick import run_study, setting_row, study_args
 KD = "pd.stance.hip_kd=0.5"
 TARGETS = [-0.3, -0.45, -0.6, -0.75, -0.9, -1.05, -1.2]
 GAINS = [2.0, 3.0, 4.0, 6.0, 8.0, 10.0, 13.0]
-TOP = "speed_map.3.s=1.45 speed_map.3.stance_length_kp=2500 speed_map.3.swing_length_target=0.095"
 
 
-def plane(extra: str = "") -> list[str]:
-    return [f"{KD} speed_map.3.stance_hip_target={t} speed_map.3.stance_hip_kp={k} {extra}".strip()
-            for t, k in itertools.product(TARGETS, GAINS)]
+def hip(target: float, gain: float, extra: str = "") -> str:
+    """The override set of one job: kd 0.5 and the 1.08 m/s point's stance hip (and ``extra``)."""
+    return f"{KD} speed_map.3.stance_hip_target={target} speed_map.3.stance_hip_kp={gain} {extra}".strip()
 
 
 def blend(f: float) -> str:
@@ -37,13 +36,16 @@ def blend(f: float) -> str:
             f"speed_map.3.swing_length_target={0.117 - 0.022 * f:.4g}")
 
 
-# the ridge between the trots and the canters at s = 1.71, finer
-RIDGE = [f"{KD} speed_map.3.stance_hip_target={t} speed_map.3.stance_hip_kp={k}"
-         for t, k in itertools.product([-0.6, -0.675, -0.75, -0.825, -0.9, -0.975, -1.05], [9.0, 10.0, 11.0, 12.0, 13.0, 14.0])]
-# the canters' and gallops' hip settings with s and the legs part of the way to the top's
-BLEND = [f"{KD} speed_map.3.stance_hip_target={t} speed_map.3.stance_hip_kp={k} {blend(f)}"
-         for (t, k), f in itertools.product([(-0.9, 10.0), (-1.05, 10.0), (-1.05, 8.0), (-0.75, 13.0)], [0.25, 0.5, 0.75])]
-GRIDS = {"plane": plane(), "top": plane(TOP), "ridge": RIDGE, "blend": BLEND}
+GRIDS = {
+    "plane": [hip(t, k) for t, k in itertools.product(TARGETS, GAINS)],
+    "top": [hip(t, k, blend(1.0)) for t, k in itertools.product(TARGETS, GAINS)],
+    # the ridge between the trots and the canters at s = 1.71, finer
+    "ridge": [hip(t, k) for t, k in itertools.product([-0.6, -0.675, -0.75, -0.825, -0.9, -0.975, -1.05],
+                                                      [9.0, 10.0, 11.0, 12.0, 13.0, 14.0])],
+    # the canters' and gallops' hip settings with s and the legs part of the way to the top's
+    "blend": [hip(t, k, blend(f)) for (t, k), f in
+              itertools.product([(-0.9, 10.0), (-1.05, 10.0), (-1.05, 8.0), (-0.75, 13.0)], [0.25, 0.5, 0.75])],
+}
 
 if __name__ == "__main__":
     args = study_args(GRIDS)
