@@ -7,7 +7,7 @@ k2 = 0 trots everywhere; steady gaits at constant speed (counts, the canters' an
 speeds); the unusual canters at the top target; the ramps' sequences (a gait counts when it holds
 >= 5 strides in a row, as in the report's ramps.md) and the walk a deceleration ends in (its last run of
 >= 3 walk strides, as in studies/decel_history_figure.py); the 3x3
-rule share. Reads only the HDF5 files (gaitsim.report.collect), so any folder of any study works.
+rule share, overall and per gait (the unperturbed episodes). Reads only the HDF5 files (gaitsim.report.collect), so any folder of any study works.
 """
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ import pandas as pd
 
 from gaitsim.analysis.gaits import FAMILY, follows
 from gaitsim.analysis.summary import established_gaits, final_walk
-from gaitsim.analysis.table import rule_share
+from gaitsim.analysis.table import rule_share, rule_share_by_gait
 from gaitsim.report import collect
 
 ACCEL_SEQUENCE = ("walk", "trot", "canter", "gallop")  # the paper's Fig. 4, accelerating
@@ -60,13 +60,17 @@ def score(out: Path) -> dict:
             row["decel ends DS"] = f"{ends.count('DS-walk')}/{len(rs)}"
     n, d = rule_share(on)
     row["3x3"] = f"{n}/{d} ({100 * n / max(d, 1):.0f}%)"
+    # per gait, unperturbed: the share above depends on how many episodes of each gait the grid holds
+    plain = on[on.push.isna() | (on.push == 0)] if "push" in on else on
+    for g, (k, m) in rule_share_by_gait(plain).items():
+        row[f"3x3 {g}"] = f"{k}/{m}"
     return row
 
 
 def main(folders: list[str]) -> None:
     rows = [score(Path(f)) for f in folders]
     with pd.option_context("display.width", 250, "display.max_columns", 30):
-        print(pd.DataFrame(rows).set_index("folder").T.to_string())
+        print(pd.DataFrame(rows).set_index("folder").fillna("-").T.to_string())
 
 
 if __name__ == "__main__":

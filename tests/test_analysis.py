@@ -6,7 +6,8 @@ import pytest
 from gaitsim.analysis import GAIT_TABLE, strides
 from gaitsim.analysis.events import rising_edges
 from gaitsim.analysis.gaits import episode_gait, follows
-from gaitsim.analysis.table import cells_with_their_gait, rule_share, tilt_table_markdown, wilson_interval
+from gaitsim.analysis.table import (cells_with_their_gait, rule_share, rule_share_by_gait, tilt_table_markdown,
+                                    wilson_interval)
 
 # swing-onset phase of (LF, RF, LH, RH) for each gait, lags of 0.2 where a pair splits
 Q = 0.2
@@ -73,6 +74,7 @@ def test_tilt_table_counts_and_rule_share():
         {"gait": "trot", "steady": False, "tilt_pair1": "down", "tilt_pair2": "up"},
     ])
     assert rule_share(df) == (2, 3)
+    assert rule_share_by_gait(df) == {"trot": (0, 1), "LS-walk": (1, 1), "RT-gallop": (1, 1)}  # the unsteady trot left out
     md = tilt_table_markdown(df)
     assert "2/3 (67%; 95% Wilson interval 21-94%)" in md
     assert "LS-walk x1, trot x1 (rule: LS-walk)" in md

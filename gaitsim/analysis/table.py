@@ -32,6 +32,18 @@ def rule_share(df: pd.DataFrame) -> tuple[int, int]:
     return (int(obeys_rule(d).sum()), len(d)) if not d.empty else (0, 0)
 
 
+def rule_share_by_gait(df: pd.DataFrame) -> dict[str, tuple[int, int]]:
+    """``rule_share`` per gait: {gait: (episodes obeying, episodes counted)}, the gaits in the order of the table's
+    names. The overall share depends on how many episodes of each gait a grid holds; this does not."""
+    d = _rule_episodes(df)
+    if d.empty:
+        return {}
+    ok = obeys_rule(d)
+    order = list(dict.fromkeys(GAIT_TABLE.values()))
+    return {g: (int(ok[d.gait == g].sum()), int((d.gait == g).sum()))
+            for g in sorted(set(d.gait), key=lambda g: order.index(g) if g in order else len(order))}
+
+
 POPULATION = "steady constant-speed episodes with k2 > 0"
 
 
