@@ -7,7 +7,8 @@ k2 = 0 trots everywhere; steady gaits at constant speed (counts, the canters' an
 speeds); the unusual canters at the top target; the ramps' sequences (a gait counts when it holds
 >= 5 strides in a row, as in the report's ramps.md) and the walk a deceleration ends in (its last run of
 >= 3 walk strides, as in studies/decel_history_figure.py); the 3x3
-rule share, overall and per gait (the unperturbed episodes). Reads only the HDF5 files (gaitsim.report.collect), so any folder of any study works.
+rule share, overall and per gait (the unperturbed episodes). Reads only the HDF5 files
+(gaitsim.report.collect), so any folder of any study works.
 """
 from __future__ import annotations
 

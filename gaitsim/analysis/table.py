@@ -38,10 +38,9 @@ def rule_share_by_gait(df: pd.DataFrame) -> dict[str, tuple[int, int]]:
     d = _rule_episodes(df)
     if d.empty:
         return {}
-    ok = obeys_rule(d)
-    order = list(dict.fromkeys(GAIT_TABLE.values()))
-    return {g: (int(ok[d.gait == g].sum()), int((d.gait == g).sum()))
-            for g in sorted(set(d.gait), key=lambda g: order.index(g) if g in order else len(order))}
+    order = {g: i for i, g in enumerate(GAIT_TABLE.values())}
+    groups = sorted(d.assign(ok=obeys_rule(d)).groupby("gait").ok, key=lambda kv: order.get(kv[0], len(order)))
+    return {g: (int(ok.sum()), len(ok)) for g, ok in groups}
 
 
 POPULATION = "steady constant-speed episodes with k2 > 0"
