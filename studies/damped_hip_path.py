@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import itertools
 
-from quick import run_study, setting_row, study_args
+import yaml
+
+from quick import MODEL, run_study, setting_row, study_args
 
 KD = "pd.stance.hip_kd=0.5"
 TARGETS = [-0.3, -0.45, -0.6, -0.75, -0.9, -1.05, -1.2]
@@ -30,10 +32,14 @@ def hip(target: float, gain: float, extra: str = "") -> str:
     return f"{KD} speed_map.3.stance_hip_target={target} speed_map.3.stance_hip_kp={gain} {extra}".strip()
 
 
+_MAP = yaml.safe_load(MODEL.read_text())["speed_map"]
+MID, TOP = _MAP[3], _MAP[-1]   # the shipped 1.08 and 2.70 m/s points
+
+
 def blend(f: float) -> str:
     """The 1.08 m/s point's s and legs a fraction ``f`` of the way from the shipped mid-speed values to the top's."""
-    return (f"speed_map.3.s={1.71 - 0.26 * f:.4g} speed_map.3.stance_length_kp={1500 + 1000 * f:.4g} "
-            f"speed_map.3.swing_length_target={0.117 - 0.022 * f:.4g}")
+    return " ".join(f"speed_map.3.{k}={MID[k] + f * (TOP[k] - MID[k]):.4g}"
+                    for k in ("s", "stance_length_kp", "swing_length_target"))
 
 
 GRIDS = {
