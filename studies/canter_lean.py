@@ -1,0 +1,121 @@
+"""Study (session 18): can cand7e's canters lean back into their own cells of the 3x3 table (gap 6)?
+
+    python studies/canter_lean.py point9 [--csv F]   # the 2.33 m/s point's stance hip target x gain
+    python studies/canter_lean.py GRID   [--csv F]   # the other grids below (others9, band)
+    python studies/canter_lean.py ramps FOLDER...       # the R/L-canter strides of finished ramps, by cell
+    python studies/canter_lean.py figure OUT.png CSV... # in-phase pair's tilt and lag of the grids' canters
+
+cand7e (docs/reproduction.md, section 6, gap 2) has its R/L-canters at the paper's 2.2-2.45 m/s, but over the
+pair that stays in phase the body reads tilted down (about +0.015 rad against the 0.005 rad level band), so most
+sit in a gallop cell; at the 2.33 m/s point's own target (stance hip -0.90 rad / 10 N m/rad) they lean further
+back and 7 of 12 read level there. These grids move one speed-map point of cand7e at a time and run k2 = 0.07
+(seeds 0-5) and k2 = 0 (seed 0) at one or two targets, reading each canter's pair tilts.
+"""
+from __future__ import annotations
+
+import itertools
+import sys
+from collections import Counter
+from pathlib import Path
+
+from quick import run_study, study_args
+
+CAND7E_MODEL = Path(__file__).resolve().parent / "damped_hip_c_model.yaml"
+CAND7E = ["speed_map.2.s=1.45", "speed_map.3.s=1.45",
+          "speed_map.8.stance_hip_target=-0.825", "speed_map.8.stance_hip_kp=11"]
+
+
+def cand7e_row(job: dict) -> dict:
+    """One 20 s episode of cand7e with the job's ``setting`` (space-separated overrides) added."""
+    from gaitsim.analysis import summarize
+    from gaitsim.config import load_config
+    from gaitsim.episode import run_episode
+    ov = ["duration=20", "analysis.warmup=5", *CAND7E, *job["setting"].split(),
+          f"feedback.k2={job['k2']}", f"speed={job['target']}", f"seed={job['seed']}"]
+    r = run_episode(load_config(CAND7E_MODEL, ov))
+    row = summarize(r.traces, r.attrs())
+    row.update(job)
+    return row
+
+
+def point(i: int, **values) -> str:
+    return " ".join(f"speed_map.{i}.{k}={v}" for k, v in values.items())
+
+
+GRIDS = {
+    # (settings, targets)
+    "point9": ([point(9, stance_hip_target=t, stance_hip_kp=k)
+                for t, k in itertools.product([-0.90, -0.975, -1.05], [8.5, 10.0, 11.5])], [2.25, 2.33]),
+    # the other speed parameters of the 2.33 m/s point, at a hip that levels the in-phase pair at 2.25 m/s target
+    "others9": ([point(9, stance_hip_target=-0.975, stance_hip_kp=10.0, **{k: v})
+                 for k, vs in [("s", [1.5, 1.6, 1.85]), ("stance_length_kp", [1200, 2000, 2500]),
+                               ("swing_length_target", [0.105, 0.130])] for v in vs], [2.25, 2.33]),
+    # the 2.33 m/s point at s 1.6 (its canters level at its own target) and the 2.03 m/s point steeper, across the band
+    "band": ([point(9, stance_hip_target=-0.975, stance_hip_kp=10.0, s=1.6) + " " + point(8, stance_hip_target=t)
+              for t in [-0.825, -0.85, -0.875, -0.90]], [2.03, 2.10, 2.18, 2.25, 2.33, 2.40]),
+}
+
+def in_phase_pair(df):
+    """Per canter row: (tilt pitch, lag) of the pair that stays in phase (the smaller |lag|), rad and stride."""
+    import numpy as np
+    first = df.lag1.abs() < df.lag2.abs()
+    return np.where(first, df.pitch_pair1, df.pitch_pair2), np.where(first, df.lag1, df.lag2)
+
+
+def ramp_canter_cells(folders: list[str]) -> None:
+    """For each folder's k2 > 0 ramps: R/L-canter strides (stride-by-stride timeline) in their own cell or not."""
+    from gaitsim.analysis.gaits import GAIT_TABLE
+    from gaitsim.report import collect
+    for out in map(Path, folders):
+        counts = Counter()
+        for r in collect(out)[1]:
+            for s in r["timeline"] if r["k2"] > 0 else []:
+                if s["gait"] in ("R-canter", "L-canter"):
+                    own = GAIT_TABLE.get((s["tilt_pair1"], s["tilt_pair2"])) == s["gait"]
+                    counts[(r["ramp_kind"], own)] += 1
+        for kind in ("accel", "decel"):
+            own, n = counts[(kind, True)], counts[(kind, True)] + counts[(kind, False)]
+            print(f"{out}: {kind} R/L-canter strides in their own cell: {own} of {n}")
+
+
+def figure(png: str, csvs: list[str]) -> None:
+    """The canters of the grids' CSVs: the in-phase pair's tilt against the mean pitch, and its lag against its tilt."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    import pandas as pd
+
+    from gaitsim.config import load_config
+    level = load_config(CAND7E_MODEL).analysis.tilt_threshold   # the 3x3 table's level band, rad
+    df = pd.concat([pd.read_csv(c) for c in csvs])
+    df = df[(df.k2 > 0) & df.steady & df.gait.isin(["R-canter", "L-canter"])]
+    tilt, lag = in_phase_pair(df)
+    deg = np.degrees
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)
+    a.axhspan(-deg(level), deg(level), color="0.85", lw=0)
+    b.axvspan(-deg(level), deg(level), color="0.85", lw=0)
+    a.scatter(deg(df.pitch_mean), deg(tilt), s=9, c=df.speed, cmap="viridis")
+    a.set(xlabel="mean pitch [deg] (+ nose-down)", ylabel="in-phase pair's tilt [deg]",
+          title="grey: the 'level' band")
+    sc = b.scatter(deg(tilt), lag, s=9, c=df.speed, cmap="viridis")
+    b.axhline(0.05, color="k", lw=0.8, ls="--")
+    b.axhline(-0.05, color="k", lw=0.8, ls="--")
+    b.set(xlabel="in-phase pair's tilt [deg]", ylabel="its lag [stride] (+ fore first)",
+          title="dashed: the 0.05 split threshold")
+    fig.colorbar(sc, ax=b, label="speed [m/s]")
+    fig.suptitle(f"{len(df)} steady R/L-canters, cand7e's path with one or two points moved "
+                 "(studies/canter_lean.py)", fontsize=9)
+    fig.savefig(png, dpi=120)
+
+
+if __name__ == "__main__":
+    if sys.argv[1:2] == ["ramps"]:
+        sys.exit(ramp_canter_cells(sys.argv[2:]))
+    if sys.argv[1:2] == ["figure"]:
+        sys.exit(figure(sys.argv[2], sys.argv[3:]))
+    args = study_args(GRIDS)
+    settings, targets = GRIDS[args.grid]
+    jobs = [dict(setting=c, k2=k2, target=t, seed=s) for c in settings for t in targets
+            for k2, s in [(0.0, 0)] + [(0.07, s) for s in range(6)]]
+    run_study(cand7e_row, jobs, ["setting", "k2", "target"], args.csv)
