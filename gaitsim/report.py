@@ -25,7 +25,7 @@ from gaitsim.analysis.handover import RELATIONS, pair_handovers
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
                                      timeline_runs)
-from gaitsim.analysis.table import cells_with_their_gait, rule_share, tilt_table_markdown
+from gaitsim.analysis.table import cells_with_their_gait, lag_tilt_gradient_markdown, rule_share, tilt_table_markdown
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
 
@@ -304,6 +304,12 @@ def stride_table(st: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+GRADIENT_INTRO = ("Steady episodes: each pair by the role its gait's name gives it (in phase, fore leg first, hind "
+                  "leg first), its pitch over the pair's stance (the 3x3 table's tilt, + nose-down) against its "
+                  "lag (+ fore leg first). The rule's way: nose-down, lag < 0; nose-up, lag > 0. Slope and r are "
+                  "across the gait's episodes (gaitsim.analysis.table.lag_tilt_gradient).\n\n")
+
+
 def _ended(ramp: dict) -> str:
     """'fell at t = 0.96 s' for a ramp that did not finish, else ''."""
     return "" if ramp["status"] == "ok" else f"{ramp['status']} at t = {ramp['end_time']:.2f} s"
@@ -416,11 +422,13 @@ def build_report(name: str, out: str | Path) -> Path:
     sens = window_sensitivity(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     thr = threshold_sensitivity(st[st.k2 > 0], fb) if not st.empty else "(no strides)\n"
     hand = handover_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
+    gradient = GRADIENT_INTRO + lag_tilt_gradient_markdown(fb)
     (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
                                        cells +
                                        "\n## Strides\n\n" + table_st +
                                        "\n## Which window of the stance explains the lag\n\n" + sens +
+                                       "\n## The rule as a gradient (no thresholds)\n\n" + gradient +
                                        "\n## What a split pair's first lift-off follows\n\n"
                                        "The foot that landed last before the earlier swing onset of a split "
                                        "pair, seen from the leg that lifts (docs/analysis.md): a landing foot "
@@ -460,6 +468,7 @@ def build_report(name: str, out: str | Path) -> Path:
               "## Ramps (gait by stride; runs shorter than 3 strides shown as 'mixed')", "", seq,
               "## The 3x3 table", "", table_ep, cells, "### By stride", "", table_st,
               "### Which part of the pair's stance explains the lag (sign agreement)", "", sens,
+              "### The rule as a gradient (no thresholds)", "", gradient,
               "### The rule's agreement against the tilt threshold", "", thr,
               f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "
               f"{a.late_stance:.0%} of each pair's stance, level if |pitch| < {a.tilt_threshold} rad "

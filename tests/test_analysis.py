@@ -6,8 +6,8 @@ import pytest
 from gaitsim.analysis import GAIT_TABLE, strides
 from gaitsim.analysis.events import rising_edges
 from gaitsim.analysis.gaits import episode_gait, follows
-from gaitsim.analysis.table import (cells_with_their_gait, rule_share, rule_share_by_gait, tilt_table_markdown,
-                                    wilson_interval)
+from gaitsim.analysis.table import (cells_with_their_gait, lag_tilt_gradient, lag_tilt_gradient_markdown, rule_share,
+                                    rule_share_by_gait, tilt_table_markdown, wilson_interval)
 
 # swing-onset phase of (LF, RF, LH, RH) for each gait, lags of 0.2 where a pair splits
 Q = 0.2
@@ -80,6 +80,29 @@ def test_tilt_table_counts_and_rule_share():
     assert "LS-walk x1, trot x1 (rule: LS-walk)" in md
     assert "RT-gallop x1 (rule: RT-gallop)" in md
     assert len(GAIT_TABLE) == 9 and len(set(GAIT_TABLE.values())) == 9
+
+
+def test_lag_tilt_gradient_reads_each_pair_by_the_role_its_gait_name_gives_it():
+    """R-canter: pair 1 splits fore first, pair 2 stays in phase. Four canters whose in-phase pair lags -2 strides
+    per rad of nose-down tilt (the rule's way; zero lag at zero tilt counts as agreeing), the fourth's split pair
+    fore first while nose-down (against the rule); an unsteady trot is left out."""
+    import pandas as pd
+    base = {"steady": True, "k2": 0.07, "ramp": False, "status": "ok", "tilt_pair1": "up", "tilt_pair2": "level"}
+    rows = [{**base, "gait": "R-canter", "pitch_pair1": -0.03, "lag1": 0.12, "pitch_pair2": t, "lag2": -2.0 * t}
+            for t in (0.0, 0.005, 0.01)]
+    rows.append({**base, "gait": "R-canter", "pitch_pair1": 0.01, "lag1": 0.10, "pitch_pair2": 0.02, "lag2": -0.04})
+    rows.append({**base, "gait": "trot", "steady": False, "pitch_pair1": 0.1, "lag1": 0.3, "pitch_pair2": 0.1,
+                 "lag2": 0.3})
+    g = lag_tilt_gradient(pd.DataFrame(rows)).set_index(["gait", "pair"])
+    inph = g.loc[("R-canter", "in phase")]
+    assert inph.pairs == 4 and inph.slope == pytest.approx(-2.0) and inph.r == pytest.approx(-1.0)
+    assert inph.rule_sign == 4
+    fore = g.loc[("R-canter", "fore first")]
+    assert fore.pairs == 4 and fore.rule_sign == 3 and fore.tilt_max == pytest.approx(0.01)
+    assert ("trot", "in phase") not in g.index
+    assert np.isnan(g.loc[("all", "in phase")].slope) and g.loc[("all", "in phase")].pairs == 4
+    assert "| R-canter | in phase | 4 | -0.0349 | -1.00 | 4/4 | +0.00 to +1.15 |" in lag_tilt_gradient_markdown(
+        pd.DataFrame(rows))
 
 
 def test_tilt_table_leaves_out_k2_0_ramps_and_failed_episodes():

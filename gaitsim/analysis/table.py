@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from gaitsim.analysis.gaits import GAIT_TABLE, STATES
+from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES
 
 
 def obeys_rule(df: pd.DataFrame) -> pd.Series:
@@ -41,6 +41,59 @@ def rule_share_by_gait(df: pd.DataFrame) -> dict[str, tuple[int, int]]:
     order = {g: i for i, g in enumerate(GAIT_TABLE.values())}
     groups = sorted(d.assign(ok=obeys_rule(d)).groupby("gait").ok, key=lambda kv: order.get(kv[0], len(order)))
     return {g: (int(ok.sum()), len(ok)) for g, ok in groups}
+
+
+ROLE = {"up": "fore first", "level": "in phase", "down": "hind first"}  # a pair's lag as its gait's name has it
+
+
+def lag_tilt_gradient(df: pd.DataFrame) -> pd.DataFrame:
+    """The rule read as a gradient, without the tilt and lag thresholds. Each pair of a steady episode has the
+    role its gait's name gives it (in phase, fore leg first, hind leg first: the cell of Fig. 5c the gait is
+    named from); per gait and role: the least-squares slope of the pair's lag on the pitch over its stance
+    (stride per rad, across the gait's episodes), Pearson's r, and how many pairs lag the rule's way (pitch > 0,
+    nose-down, loads the fore leg, whose swing then starts later: lag < 0; nose-up, lag > 0). A row "all" per
+    role pools the gaits (sign count only). The 3x3 table asks whether an in-phase pair's tilt lies in the level
+    band; this asks whether its small lag still follows its tilt, as the rule's mechanism says it should."""
+    d = _steady(df)
+    cols = ["gait", "pair", "pairs", "slope", "r", "rule_sign", "tilt_min", "tilt_max"]
+    need = {"pitch_pair1", "pitch_pair2", "lag1", "lag2"}
+    if d.empty or not need <= set(d.columns):
+        return pd.DataFrame(columns=cols)
+    d = d[d.gait.isin(GAITS) & np.isfinite(d[sorted(need)].astype(float)).all(axis=1)]
+    named = {g: cell for cell, g in GAIT_TABLE.items()}
+    pairs = pd.DataFrame([{"gait": g, "pair": ROLE[named[g][k]], "tilt": float(getattr(r, f"pitch_pair{k + 1}")),
+                           "lag": float(getattr(r, f"lag{k + 1}"))}
+                          for r in d.itertuples() for g in [r.gait] for k in (0, 1)])
+    rows = []
+    for role in ROLE.values():
+        for g in [*GAITS, "all"]:
+            sub = pairs[(pairs.pair == role) & ((pairs.gait == g) | (g == "all"))] if len(pairs) else pairs
+            if sub.empty:
+                continue
+            x, y = sub.tilt.to_numpy(), sub.lag.to_numpy()
+            # pooled over gaits, slope and r would mostly measure the gaits' clusters: the sign count only
+            varied = g != "all" and len(x) >= 3 and np.ptp(x) > 0 and np.ptp(y) > 0
+            rows.append({"gait": g, "pair": role, "pairs": len(x),
+                         "slope": float(np.polyfit(x, y, 1)[0]) if varied else np.nan,
+                         "r": float(np.corrcoef(x, y)[0, 1]) if varied else np.nan,
+                         "rule_sign": int((np.sign(y) == -np.sign(x)).sum()),
+                         "tilt_min": float(x.min()), "tilt_max": float(x.max())})
+    return pd.DataFrame(rows, columns=cols)
+
+
+def lag_tilt_gradient_markdown(df: pd.DataFrame) -> str:
+    """``lag_tilt_gradient`` as a Markdown table, slopes in stride per degree and tilts in degrees (prose units)."""
+    g = lag_tilt_gradient(df)
+    if g.empty:
+        return "(no steady k2 > 0 episodes with pair tilts)\n"
+    lines = ["| gait | pair (as named) | pairs | lag per degree of tilt [stride/deg] | Pearson r | lag the rule's way | "
+             "tilt range [deg] |", "|---|---|---|---|---|---|---|"]
+    for r in g.itertuples():
+        slope = f"{r.slope * math.pi / 180:+.4f}" if np.isfinite(r.slope) else "-"
+        corr = f"{r.r:+.2f}" if np.isfinite(r.r) else "-"
+        lines.append(f"| {r.gait} | {r.pair} | {r.pairs} | {slope} | {corr} | {r.rule_sign}/{r.pairs} | "
+                     f"{math.degrees(r.tilt_min):+.2f} to {math.degrees(r.tilt_max):+.2f} |")
+    return "\n".join(lines) + "\n"
 
 
 POPULATION = "steady constant-speed episodes with k2 > 0"
