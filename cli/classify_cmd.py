@@ -29,7 +29,7 @@ def classify(
 
     from gaitsim.analysis import classify_file, gait_timeline
     from gaitsim.analysis.summary import _analysis_config
-    from gaitsim.analysis.table import tilt_table_markdown
+    from gaitsim.analysis.table import rule_tables_markdown
     from gaitsim.record import EpisodeFileError, read_episode
 
     if fmt not in ("table", "csv", "json"):
@@ -108,7 +108,7 @@ def classify(
     if table_out is not None and not df.empty:
         from gaitsim.sweep import _atomic_write_text
         try:
-            _atomic_write_text(table_out, tilt_table_markdown(_steady_filled(df)))
+            _atomic_write_text(table_out, rule_tables_markdown(_steady_filled(df)))
         except OSError as exc:
             fail(f"--table {table_out}: {exc.strerror or exc}; not written", EXIT_FAILED)
         typer.echo(f"wrote {table_out}")
@@ -143,12 +143,12 @@ def _steady_filled(df):
 
 def _classify_sweep(folder: Path, warmup: Optional[float]):
     """A sweep folder: classify its manifest's episodes; write episodes.csv and episodes_tilt_table.md there."""
-    from gaitsim.analysis.table import tilt_table_markdown
+    from gaitsim.analysis.table import rule_tables_markdown
     from gaitsim.sweep import _atomic_write_text, _read_meta, classify_sweep
 
     df, problems = classify_sweep(folder, warmup)
     keys = [k for k in (_read_meta(folder).get("swept_keys") or []) if k in df.columns]
     _atomic_write_text(folder / "episodes.csv", df.to_csv(index=False))
-    _atomic_write_text(folder / "episodes_tilt_table.md", tilt_table_markdown(_steady_filled(df)))
+    _atomic_write_text(folder / "episodes_tilt_table.md", rule_tables_markdown(_steady_filled(df)))
     typer.echo(f"wrote {folder / 'episodes.csv'} and {folder / 'episodes_tilt_table.md'}", err=True)
     return df, problems, keys

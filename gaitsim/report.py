@@ -304,12 +304,6 @@ def stride_table(st: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-GRADIENT_INTRO = ("Steady episodes: each pair by the role its gait's name gives it (in phase, fore leg first, hind "
-                  "leg first), its pitch over the pair's stance (the 3x3 table's tilt, + nose-down) against its "
-                  "lag (+ fore leg first). The rule's way: nose-down, lag < 0; nose-up, lag > 0. Slope and r are "
-                  "across the gait's episodes (gaitsim.analysis.table.lag_tilt_gradient).\n\n")
-
-
 def _ended(ramp: dict) -> str:
     """'fell at t = 0.96 s' for a ramp that did not finish, else ''."""
     return "" if ramp["status"] == "ok" else f"{ramp['status']} at t = {ramp['end_time']:.2f} s"
@@ -422,7 +416,7 @@ def build_report(name: str, out: str | Path) -> Path:
     sens = window_sensitivity(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     thr = threshold_sensitivity(st[st.k2 > 0], fb) if not st.empty else "(no strides)\n"
     hand = handover_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
-    gradient = GRADIENT_INTRO + lag_tilt_gradient_markdown(fb)
+    gradient = lag_tilt_gradient_markdown(fb)
     (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
                                        cells +

@@ -18,7 +18,7 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-from quick import run_study, study_args
+from quick import MODEL, run_study, study_args
 
 CAND7E_MODEL = Path(__file__).resolve().parent / "damped_hip_c_model.yaml"
 CAND7E = ["speed_map.2.s=1.45", "speed_map.3.s=1.45",
@@ -26,13 +26,15 @@ CAND7E = ["speed_map.2.s=1.45", "speed_map.3.s=1.45",
 
 
 def cand7e_row(job: dict) -> dict:
-    """One 20 s episode of cand7e with the job's ``setting`` (space-separated overrides) added."""
+    """One 20 s episode of cand7e with the job's ``setting`` (space-separated overrides) added; a setting that
+    starts with the word "shipped" runs on the shipped model (configs/model.yaml) instead."""
     from gaitsim.analysis import summarize
     from gaitsim.config import load_config
     from gaitsim.episode import run_episode
-    ov = ["duration=20", "analysis.warmup=5", *CAND7E, *job["setting"].split(),
+    shipped = job["setting"].startswith("shipped")   # "shipped ...": configs/model.yaml instead of cand7e
+    ov = ["duration=20", "analysis.warmup=5", *([] if shipped else CAND7E), *job["setting"].split()[shipped:],
           f"feedback.k2={job['k2']}", f"speed={job['target']}", f"seed={job['seed']}"]
-    r = run_episode(load_config(CAND7E_MODEL, ov))
+    r = run_episode(load_config(MODEL if shipped else CAND7E_MODEL, ov))
     row = summarize(r.traces, r.attrs())
     row.update(job)
     return row
@@ -53,6 +55,10 @@ GRIDS = {
     # the 2.33 m/s point at s 1.6 (its canters level at its own target) and the 2.03 m/s point steeper, across the band
     "band": ([point(9, stance_hip_target=-0.975, stance_hip_kp=10.0, s=1.6) + " " + point(8, stance_hip_target=t)
               for t in [-0.825, -0.85, -0.875, -0.90]], [2.03, 2.10, 2.18, 2.25, 2.33, 2.40]),
+    # the stance hip's damping, the one constant cand7e's path changes, on cand7g's canters and the shipped ones
+    "kd": ([f"{point(8, stance_hip_target=-0.85)} {point(9, stance_hip_target=-0.975, s=1.6)} pd.stance.hip_kd={kd}"
+            for kd in (0.5, 0.6, 0.7, 0.85, 1.0)], [2.18, 2.33]),
+    "kd_shipped": ([f"shipped pd.stance.hip_kd={kd}" for kd in (1.0, 0.9, 0.8, 0.7)], [1.55, 1.6]),
 }
 
 def in_phase_pair(df):

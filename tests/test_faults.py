@@ -343,6 +343,7 @@ def test_classify_table_in_a_new_folder_and_a_warmup_past_the_end(tmp_path, epis
     code, stdout, err = invoke("classify", episode_file, "--table", out)
     assert code == 0, err
     assert "rule" in out.read_text() and f"wrote {out}" in stdout
+    assert "## The rule as a gradient (no thresholds)" in out.read_text()
     code, stdout, err = invoke("classify", episode_file, "--warmup", "100")
     assert code == 0 and " none " in stdout
     assert any("--warmup 100 s is not shorter than the episode" in line for line in err), err

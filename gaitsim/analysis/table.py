@@ -81,12 +81,19 @@ def lag_tilt_gradient(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=cols)
 
 
+GRADIENT_INTRO = ("Steady episodes: each pair by the role its gait's name gives it (in phase, fore leg first, hind "
+                  "leg first), its pitch over the pair's stance (the 3x3 table's tilt, + nose-down) against its "
+                  "lag (+ fore leg first). The rule's way: nose-down, lag < 0; nose-up, lag > 0. Slope and r are "
+                  "across the gait's episodes (gaitsim.analysis.table.lag_tilt_gradient).\n\n")
+
+
 def lag_tilt_gradient_markdown(df: pd.DataFrame) -> str:
-    """``lag_tilt_gradient`` as a Markdown table, slopes in stride per degree and tilts in degrees (prose units)."""
+    """``lag_tilt_gradient`` as a Markdown table under a line saying what it holds; slopes in stride per degree
+    and tilts in degrees (prose units)."""
     g = lag_tilt_gradient(df)
     if g.empty:
         return "(no steady k2 > 0 episodes with pair tilts)\n"
-    lines = ["| gait | pair (as named) | pairs | lag per degree of tilt [stride/deg] | Pearson r | lag the rule's way | "
+    lines = [GRADIENT_INTRO + "| gait | pair (as named) | pairs | lag per degree of tilt [stride/deg] | Pearson r | lag the rule's way | "
              "tilt range [deg] |", "|---|---|---|---|---|---|---|"]
     for r in g.itertuples():
         slope = f"{r.slope * math.pi / 180:+.4f}" if np.isfinite(r.slope) else "-"
@@ -229,3 +236,10 @@ def tilt_table_markdown(df: pd.DataFrame) -> str:
     if chance:
         lines += [chance, ""]
     return "\n".join(lines)
+
+
+def rule_tables_markdown(df: pd.DataFrame) -> str:
+    """The 3x3 table (``tilt_table_markdown``) and, under it, the rule read as a gradient
+    (``lag_tilt_gradient_markdown``): what ``gaitsim classify --table`` writes."""
+    return (tilt_table_markdown(df) + "\n## The rule as a gradient (no thresholds)\n\n"
+            + lag_tilt_gradient_markdown(df))
