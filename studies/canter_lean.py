@@ -44,6 +44,9 @@ def point(i: int, **values) -> str:
     return " ".join(f"speed_map.{i}.{k}={v}" for k, v in values.items())
 
 
+CAND7G = f"{point(8, stance_hip_target=-0.85)} {point(9, stance_hip_target=-0.975, s=1.6)}"   # on top of CAND7E
+
+
 GRIDS = {
     # (settings, targets)
     "point9": ([point(9, stance_hip_target=t, stance_hip_kp=k)
@@ -56,9 +59,11 @@ GRIDS = {
     "band": ([point(9, stance_hip_target=-0.975, stance_hip_kp=10.0, s=1.6) + " " + point(8, stance_hip_target=t)
               for t in [-0.825, -0.85, -0.875, -0.90]], [2.03, 2.10, 2.18, 2.25, 2.33, 2.40]),
     # the stance hip's damping, the one constant cand7e's path changes, on cand7g's canters and the shipped ones
-    "kd": ([f"{point(8, stance_hip_target=-0.85)} {point(9, stance_hip_target=-0.975, s=1.6)} pd.stance.hip_kd={kd}"
+    "kd": ([f"{CAND7G} pd.stance.hip_kd={kd}"
             for kd in (0.5, 0.6, 0.7, 0.85, 1.0)], [2.18, 2.33]),
     "kd_shipped": ([f"shipped pd.stance.hip_kd={kd}" for kd in (1.0, 0.9, 0.8, 0.7)], [1.55, 1.6]),
+    # cand7g's canter band at half the time step (the shipped canter band was step-sensitive; section 2)
+    "timestep": ([f"{CAND7G} physics.timestep={dt}" for dt in (0.0005, 0.00025)], [2.03, 2.18, 2.25, 2.33]),
 }
 
 def in_phase_pair(df):
