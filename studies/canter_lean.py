@@ -48,7 +48,7 @@ CAND7G = f"{point(8, stance_hip_target=-0.85)} {point(9, stance_hip_target=-0.97
 
 
 GRIDS = {
-    # (settings, targets)
+    # (settings, targets[, seeds]): k2 = 0.07 on every seed (0-5 unless given), k2 = 0 on the first
     "point9": ([point(9, stance_hip_target=t, stance_hip_kp=k)
                 for t, k in itertools.product([-0.90, -0.975, -1.05], [8.5, 10.0, 11.5])], [2.25, 2.33]),
     # the other speed parameters of the 2.33 m/s point, at a hip that levels the in-phase pair at 2.25 m/s target
@@ -64,6 +64,8 @@ GRIDS = {
     "kd_shipped": ([f"shipped pd.stance.hip_kd={kd}" for kd in (1.0, 0.9, 0.8, 0.7)], [1.55, 1.6]),
     # cand7g's canter band at half the time step (the shipped canter band was step-sensitive; section 2)
     "timestep": ([f"{CAND7G} physics.timestep={dt}" for dt in (0.0005, 0.00025)], [2.03, 2.18, 2.25, 2.33]),
+    # cand7g across its canter band every 0.05 m/s of target, on held-out seeds (none of them chose its points)
+    "fine": ([CAND7G], [round(2.0 + 0.05 * i, 2) for i in range(11)], range(30, 36)),
 }
 
 def in_phase_pair(df):
@@ -126,7 +128,8 @@ if __name__ == "__main__":
     if sys.argv[1:2] == ["figure"]:
         sys.exit(figure(sys.argv[2], sys.argv[3:]))
     args = study_args(GRIDS)
-    settings, targets = GRIDS[args.grid]
+    settings, targets, *seeds = GRIDS[args.grid]
+    seeds = list(seeds[0]) if seeds else list(range(6))   # k2 = 0.07 on these, k2 = 0 on the first
     jobs = [dict(setting=c, k2=k2, target=t, seed=s) for c in settings for t in targets
-            for k2, s in [(0.0, 0)] + [(0.07, s) for s in range(6)]]
+            for k2, s in [(0.0, seeds[0])] + [(0.07, s) for s in seeds]]
     run_study(cand7e_row, jobs, ["setting", "k2", "target"], args.csv)
