@@ -64,6 +64,10 @@ GRIDS = {
     "kd_shipped": ([f"shipped pd.stance.hip_kd={kd}" for kd in (1.0, 0.9, 0.8, 0.7)], [1.55, 1.6]),
     # cand7g's canter band at half the time step (the shipped canter band was step-sensitive; section 2)
     "timestep": ([f"{CAND7G} physics.timestep={dt}" for dt in (0.0005, 0.00025)], [2.03, 2.18, 2.25, 2.33]),
+    # cand7g's 2.63 m/s point leaning the fast half of the canter band forward, towards the gallop (lower s,
+    # shallower stance hip target)
+    "top10": ([f"{CAND7G} {point(10, s=v, stance_hip_target=t)}" for v in (1.25, 1.1, 0.95) for t in (-0.90, -0.80)],
+              [2.40, 2.50, 2.63]),
     # cand7g across its canter band every 0.05 m/s of target, on held-out seeds (none of them chose its points)
     "fine": ([CAND7G], [round(2.0 + 0.05 * i, 2) for i in range(11)], range(30, 36)),
 }
