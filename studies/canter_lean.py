@@ -18,7 +18,7 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-from quick import MODEL, run_study, study_args
+from quick import MODEL, run_overrides, run_study, study_args
 
 CAND7E_MODEL = Path(__file__).resolve().parent / "damped_hip_c_model.yaml"
 CAND7E = ["speed_map.2.s=1.45", "speed_map.3.s=1.45",
@@ -28,14 +28,10 @@ CAND7E = ["speed_map.2.s=1.45", "speed_map.3.s=1.45",
 def cand7e_row(job: dict) -> dict:
     """One 20 s episode of cand7e with the job's ``setting`` (space-separated overrides) added; a setting that
     starts with the word "shipped" runs on the shipped model (configs/model.yaml) instead."""
-    from gaitsim.analysis import summarize
-    from gaitsim.config import load_config
-    from gaitsim.episode import run_episode
-    shipped = job["setting"].startswith("shipped")   # "shipped ...": configs/model.yaml instead of cand7e
-    ov = ["duration=20", "analysis.warmup=5", *([] if shipped else CAND7E), *job["setting"].split()[shipped:],
+    shipped = job["setting"].startswith("shipped")
+    ov = ["duration=20", *([] if shipped else CAND7E), *job["setting"].split()[shipped:],
           f"feedback.k2={job['k2']}", f"speed={job['target']}", f"seed={job['seed']}"]
-    r = run_episode(load_config(MODEL if shipped else CAND7E_MODEL, ov))
-    row = summarize(r.traces, r.attrs())
+    row = run_overrides(ov, MODEL if shipped else CAND7E_MODEL)
     row.update(job)
     return row
 
@@ -72,11 +68,13 @@ GRIDS = {
     "fine": ([CAND7G], [round(2.0 + 0.05 * i, 2) for i in range(11)], range(30, 36)),
 }
 
+
 def in_phase_pair(df):
-    """Per canter row: (tilt pitch, lag) of the pair that stays in phase (the smaller |lag|), rad and stride."""
+    """Per R/L-canter row: (tilt pitch, lag) of the pair its name has in phase (pair 2 of an R-canter, pair 1 of
+    an L-canter), rad and stride."""
     import numpy as np
-    first = df.lag1.abs() < df.lag2.abs()
-    return np.where(first, df.pitch_pair1, df.pitch_pair2), np.where(first, df.lag1, df.lag2)
+    second = (df.gait == "R-canter").to_numpy()
+    return np.where(second, df.pitch_pair2, df.pitch_pair1), np.where(second, df.lag2, df.lag1)
 
 
 def ramp_canter_cells(folders: list[str]) -> None:

@@ -93,8 +93,8 @@ def lag_tilt_gradient_markdown(df: pd.DataFrame) -> str:
     g = lag_tilt_gradient(df)
     if g.empty:
         return "(no steady k2 > 0 episodes with pair tilts)\n"
-    lines = [GRADIENT_INTRO + "| gait | pair (as named) | pairs | lag per degree of tilt [stride/deg] | Pearson r | lag the rule's way | "
-             "tilt range [deg] |", "|---|---|---|---|---|---|---|"]
+    lines = [GRADIENT_INTRO + "| gait | pair (as named) | pairs | lag per degree of tilt [stride/deg] | Pearson r | "
+             "lag the rule's way | tilt range [deg] |", "|---|---|---|---|---|---|---|"]
     for r in g.itertuples():
         slope = f"{r.slope * math.pi / 180:+.4f}" if np.isfinite(r.slope) else "-"
         corr = f"{r.r:+.2f}" if np.isfinite(r.r) else "-"
