@@ -4,6 +4,7 @@
     python studies/canter_lean.py GRID   [--csv F]   # the other grids below (others9, band)
     python studies/canter_lean.py ramps FOLDER...       # the R/L-canter strides of finished ramps, by cell
     python studies/canter_lean.py figure OUT.png CSV... # in-phase pair's tilt and lag of the grids' canters
+    python studies/canter_lean.py loads FOLDER...       # the canters' in-phase pair: pitch and load by window
 
 cand7e (docs/reproduction.md, section 6, gap 2) has its R/L-canters at the paper's 2.2-2.45 m/s, but over the
 pair that stays in phase the body reads tilted down (about +0.015 rad against the 0.005 rad level band), so most
@@ -93,6 +94,36 @@ def ramp_canter_cells(folders: list[str]) -> None:
             print(f"{out}: {kind} R/L-canter strides in their own cell: {own} of {n}")
 
 
+def in_phase_loads(folders: list[str]) -> None:
+    """For each finished main job: the strides of its steady unperturbed R/L-canters, the pair their name has in
+    phase; per window of the pair's common stance (whole, last half, last quarter), the median pitch and fore-minus-
+    hind load, their correlation, and how often the load's and the pitch's sign point the way the lag goes."""
+    import numpy as np
+
+    from gaitsim.report import WINDOWS, collect
+    for out in map(Path, folders):
+        st = collect(out)[2]
+        canter = st.gait.isin(["R-canter", "L-canter"])
+        st = st[(st.k2 > 0) & st.episode_steady & (st.gait == st.episode_gait) & canter]
+        st = st[st.push.fillna(0) == 0] if "push" in st else st
+        pair = np.where(st.gait == "R-canter", "pair2", "pair1")
+        lag = np.where(pair == "pair2", st.lag2, st.lag1)
+        print(f"{out}: {len(st)} in-phase pair-strides, median lag {np.nanmedian(lag):+.3f}")
+        for w in sorted(WINDOWS, reverse=True):
+            pitch = np.where(pair == "pair2", st[f"pitch_pair2_w{w}"], st[f"pitch_pair1_w{w}"])
+            load = np.where(pair == "pair2", st[f"load_diff_pair2_w{w}"], st[f"load_diff_pair1_w{w}"])
+            ok = np.isfinite(pitch) & np.isfinite(load) & np.isfinite(lag)
+            p, ld, lg = pitch[ok], load[ok], lag[ok]
+            off = ld == 0   # both feet unloaded through the window (already off the ground): no load difference
+            r = np.corrcoef(p[~off], ld[~off])[0, 1] if (~off).sum() > 2 and np.ptp(ld[~off]) > 0 else float("nan")
+            # lag > 0 (fore first) <-> hind more loaded (fore - hind < 0) <-> nose up (pitch < 0)
+            way = np.mean((lg > 0) == (ld < 0), where=~off) if (~off).any() else float("nan")
+            print(f"  last {w:.0%}: pitch {np.degrees(np.median(p)):+.2f} deg, fore - hind load "
+                  f"{np.median(ld[~off]) if (~off).any() else float('nan'):+.2f} N ({off.mean():.0%} of strides with "
+                  f"both feet unloaded), r(pitch, load) {r:+.2f}; the lag's way: load {way:.0%}, "
+                  f"pitch {np.mean((lg > 0) == (p < 0)):.0%}")
+
+
 def figure(png: str, csvs: list[str]) -> None:
     """The canters of the grids' CSVs: the in-phase pair's tilt against the mean pitch, and its lag against its tilt."""
     import matplotlib
@@ -127,6 +158,8 @@ def figure(png: str, csvs: list[str]) -> None:
 if __name__ == "__main__":
     if sys.argv[1:2] == ["ramps"]:
         sys.exit(ramp_canter_cells(sys.argv[2:]))
+    if sys.argv[1:2] == ["loads"]:
+        sys.exit(in_phase_loads(sys.argv[2:]))
     if sys.argv[1:2] == ["figure"]:
         sys.exit(figure(sys.argv[2], sys.argv[3:]))
     args = study_args(GRIDS)
