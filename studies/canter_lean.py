@@ -5,6 +5,7 @@
     python studies/canter_lean.py ramps FOLDER...       # the R/L-canter strides of finished ramps, by cell
     python studies/canter_lean.py figure OUT.png CSV... # in-phase pair's tilt and lag of the grids' canters
     python studies/canter_lean.py loads FOLDER...       # the canters' in-phase pair: pitch and load by window
+    python studies/canter_lean.py unloading FOLDER...   # ... and over the window its feet unload in
 
 cand7e (docs/reproduction.md, section 6, gap 2) has its R/L-canters at the paper's 2.2-2.45 m/s, but over the
 pair that stays in phase the body reads tilted down (about +0.015 rad against the 0.005 rad level band), so most
@@ -124,6 +125,52 @@ def in_phase_loads(folders: list[str]) -> None:
                   f"pitch {np.mean((lg > 0) == (p < 0)):.0%}")
 
 
+def unloading_window(folders: list[str]) -> None:
+    """For each finished main job's steady unperturbed R/L-canters, stride by stride: the in-phase pair's feet from
+    their peak combined load to the last sample either foot is loaded (> 1 N) before the pair's first swing onset;
+    over that window the mean fore - hind load, pitch and pitch rate, against the pair's lag (+ fore first)."""
+    import numpy as np
+    import pandas as pd
+
+    from gaitsim.record import read_episode
+    for out in map(Path, folders):
+        d = pd.read_csv(out / "summary.csv")
+        d = d[d.gait.isin(["R-canter", "L-canter"]) & d.steady & (d.push == 0) & ~d.ramp & (d.k2 > 0)]
+        rows = []
+        for c in d.itertuples():
+            traces, _ = read_episode(out / c.file)
+            t, swing, load = traces["time"], traces["legs/swing"].astype(bool), traces["legs/load"]
+            pitch = traces["body/pitch"]
+            rate = np.gradient(pitch, t)
+            fore, hind = (0, 3) if c.gait == "R-canter" else (1, 2)   # LF+RH / RF+LH (legs LF, RF, LH, RH)
+            onset = {k: np.flatnonzero(~swing[:-1, k] & swing[1:, k]) + 1 for k in (fore, hind)}
+            of = onset[fore][t[onset[fore]] > 5.0]
+            if len(of) < 3 or not len(onset[hind]):
+                continue
+            period = float(np.median(np.diff(t[of])))
+            for i in of:
+                j = onset[hind][np.argmin(abs(t[onset[hind]] - t[i]))]
+                if abs(t[j] - t[i]) > 0.3 * period:
+                    continue
+                a, b = np.searchsorted(t, t[min(i, j)] - 0.55 * period), min(i, j)
+                both = load[a:b, fore] + load[a:b, hind]
+                if both.max() <= 0:
+                    continue
+                k0 = a + int(np.argmax(both))
+                loaded = np.flatnonzero(both[k0 - a:] > 1.0)
+                if len(loaded) < 3:
+                    continue
+                w = slice(k0, k0 + loaded[-1] + 1)
+                rows.append(dict(lag=(t[j] - t[i]) / period, load=np.mean(load[w, fore] - load[w, hind]),
+                                 pitch=np.degrees(np.mean(pitch[w])), rate=np.degrees(np.mean(rate[w]))))
+        r = pd.DataFrame(rows)
+        print(f"{out}: {len(r)} strides; medians: lag {r.lag.median():+.3f}, "
+              f"fore - hind load {r.load.median():+.2f} N, "
+              f"pitch {r.pitch.median():+.2f} deg, pitch rate {r.rate.median():+.1f} deg/s (+ turning nose-down); "
+              f"r(load, pitch) {np.corrcoef(r.load, r.pitch)[0, 1]:+.2f}, r(load, rate) "
+              f"{np.corrcoef(r.load, r.rate)[0, 1]:+.2f}, r(lag, load) {np.corrcoef(r.lag, r.load)[0, 1]:+.2f}")
+
+
 def figure(png: str, csvs: list[str]) -> None:
     """The canters of the grids' CSVs: the in-phase pair's tilt against the mean pitch, and its lag against its tilt."""
     import matplotlib
@@ -158,6 +205,8 @@ def figure(png: str, csvs: list[str]) -> None:
 if __name__ == "__main__":
     if sys.argv[1:2] == ["ramps"]:
         sys.exit(ramp_canter_cells(sys.argv[2:]))
+    if sys.argv[1:2] == ["unloading"]:
+        sys.exit(unloading_window(sys.argv[2:]))
     if sys.argv[1:2] == ["loads"]:
         sys.exit(in_phase_loads(sys.argv[2:]))
     if sys.argv[1:2] == ["figure"]:
