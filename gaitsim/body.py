@@ -230,13 +230,17 @@ class Body:
             load=tuple(load), contact=tuple(f > 0.0 for f in load),
         )
 
-    def actuate(self, hip_torque, knee_force, push: float = 0.0) -> None:
+    def actuate(self, hip_torque, knee_force, push: float = 0.0, pitch_torque: float = 0.0) -> None:
         """Joint torques and forces; ``push`` (N, forward) drives the base chain's x slider: a horizontal
-        force on the body at the torso's pitch hinge (the torso's centre of mass, above the legs')."""
+        force on the body at the torso's pitch hinge (the torso's centre of mass, above the legs');
+        ``pitch_torque`` (N m, nose-down positive) drives the pitch hinge: an external torque on the body."""
         pb.setJointMotorControlArray(self.robot, self.hips + self.knees, pb.TORQUE_CONTROL,
                                      forces=list(hip_torque) + list(knee_force), physicsClientId=self.client)
         if push:
             pb.setJointMotorControl2(self.robot, self.base[0], pb.TORQUE_CONTROL, force=push,
+                                     physicsClientId=self.client)
+        if pitch_torque:
+            pb.setJointMotorControl2(self.robot, self.base[2], pb.TORQUE_CONTROL, force=pitch_torque,
                                      physicsClientId=self.client)
 
     def step(self) -> None:

@@ -198,7 +198,9 @@ class InitialConfig(_Strict):
 
 class PerturbationConfig(_Strict):
     """Probes of the body: one kick of the whole body's pitch rate (stability, docs/reproduction.md,
-    gap 1) and a steady horizontal push (the load shift of an acceleration without one, gap 5)."""
+    gap 1), a steady horizontal push (the load shift of an acceleration without one, gap 5) and an
+    external pitch damper (the body's turning without changing its posture, gap 6). The push and the
+    damper act over the same window, [push_from, push_until)."""
 
     time: Optional[float] = Field(None, ge=0, description="when the pitch rate is kicked, s (None = never)")
     pitch_rate: float = Field(0.0, description="added to the body's pitch rate at `time`, rad/s (positive nose-down)")
@@ -206,11 +208,20 @@ class PerturbationConfig(_Strict):
                                          "centre of mass), N, positive forward; from `push_from` on")
     push_from: float = Field(0.0, ge=0, description="when the push starts, s")
     push_until: Optional[float] = Field(None, ge=0, description="when the push ends, s (None = at the end)")
+    pitch_damping: float = Field(0.0, ge=0, description="external torque on the body's pitch hinge against its "
+                                 "pitch rate, N m s/rad (torque = -pitch_damping x pitch rate); over the push's "
+                                 "window")
+
+    def _inside(self, t: float) -> bool:
+        return self.push_from <= t and (self.push_until is None or t < self.push_until)
 
     def push_at(self, t: float) -> float:
         """The push acting at time t, N (0 outside [push_from, push_until))."""
-        inside = self.push_from <= t and (self.push_until is None or t < self.push_until)
-        return self.push if inside else 0.0
+        return self.push if self._inside(t) else 0.0
+
+    def pitch_torque_at(self, t: float, pitch_rate: float) -> float:
+        """The damper's torque on the pitch hinge at time t, N m (+ nose-down; 0 outside the window)."""
+        return -self.pitch_damping * pitch_rate if self.pitch_damping and self._inside(t) else 0.0
 
     @model_validator(mode="after")
     def _push_window(self):

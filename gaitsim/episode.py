@@ -141,7 +141,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
                 d["cpg/flexor"][r] = state.cpg.yf
                 d["cpg/extensor"][r] = state.cpg.ye
                 buf.n += 1
-            body.actuate(cmd.hip_torque, cmd.knee_force, kick.push_at(t))
+            body.actuate(cmd.hip_torque, cmd.knee_force, kick.push_at(t), kick.pitch_torque_at(t, sen.pitch_rate))
             body.step()
             if stop is not None and step % 1000 == 0 and stop():
                 status, reason = "interrupted", "stopped by the user"

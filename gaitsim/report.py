@@ -379,6 +379,11 @@ def build_report(name: str, out: str | Path) -> Path:
     # Lean probes (a steady push, perturbation.push != 0) test the paper's lean statements; they are
     # reported on their own (lean.md) and kept out of every table and figure of the unperturbed model.
     pushed = df.push.fillna(0.0) != 0
+    # an external pitch damper (perturbation.pitch_damping) is a study probe: kept out of every table and said so
+    damped = df.pitch_damping.fillna(0.0) != 0 if "pitch_damping" in df else pd.Series(False, index=df.index)
+    n_damped, df = int(damped.sum()), df[~damped]
+    ramps = [r for r in ramps if not r.get("pitch_damping")]
+    pushed = pushed[~damped]
     lean, df = df[pushed & ~df.ramp], df[~pushed | df.ramp]
     st = st[st.file.isin(set(df.file))] if not st.empty else st
     const = df[~df.ramp & (df.status == "ok")]
@@ -454,7 +459,9 @@ def build_report(name: str, out: str | Path) -> Path:
     report = [f"# gaitsim paper reproduction: {out}", "",
               f"{len(df) + len(lean)} episodes ({len(const)} constant-speed ok, "
               + (f"{len(lean)} lean probes in lean.md, " if len(lean) else "")
-              + f"{len(ramps)} ramps); status counts: {dict(Counter(df.status) + Counter(lean.status))}.", "",
+              + f"{len(ramps)} ramps); status counts: {dict(Counter(df.status) + Counter(lean.status))}."
+              + (f" {n_damped} episodes run with perturbation.pitch_damping are left out of every table and figure."
+                 if n_damped else ""), "",
               "## Without load feedback (k2 = 0)", "",
               f"Gaits of {len(base)} constant-speed episodes: {dict(k0)}; "
               f"steady: {int(base.steady.astype(bool).sum())}.", "",

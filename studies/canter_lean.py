@@ -66,6 +66,10 @@ GRIDS = {
     # shallower stance hip target)
     "top10": ([f"{CAND7G} {point(10, s=v, stance_hip_target=t)}" for v in (1.25, 1.1, 0.95) for t in (-0.90, -0.80)],
               [2.40, 2.50, 2.63]),
+    # an external pitch damper (perturbation.pitch_damping, N m s/rad) on the shipped canters and on cand7g's: does
+    # slowing the body's turning make the in-phase pair's lag follow its tilt?
+    "damper": ([f"shipped perturbation.pitch_damping={c}" for c in (0.0, 0.5, 1.0, 2.0, 4.0)], [1.55, 1.6]),
+    "damper7g": ([f"{CAND7G} perturbation.pitch_damping={c}" for c in (0.0, 0.5, 1.0, 2.0, 4.0)], [2.18, 2.33]),
     # cand7g across its canter band every 0.05 m/s of target, on held-out seeds (none of them chose its points)
     "fine": ([CAND7G], [round(2.0 + 0.05 * i, 2) for i in range(11)], range(30, 36)),
 }

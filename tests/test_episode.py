@@ -103,6 +103,24 @@ def test_a_push_accelerates_the_body_by_f_over_m():
     assert 0.005 < dpitch[-1] < 0.1, dpitch[-1]   # nose-down (positive), small
 
 
+def test_a_pitch_damper_slows_the_body_s_turning_from_its_start_and_not_before():
+    """perturbation.pitch_damping: in the air (dropped from 1 m) the swinging legs turn the torso back and forth; an
+    external torque against the pitch rate from 0.1 s on leaves the traces as they are before then and shrinks the
+    turning after, the more the larger the damping."""
+    base = ["duration=0.3", "speed=1.08", "initial.height=1.0", "initial.startup=0"]
+    free = run_episode(load_config(ROOT / "configs" / "model.yaml", base))
+    t = free.traces["time"]
+    rms = {}
+    for c in (0.0, 2.0, 8.0):
+        r = free if c == 0 else run_episode(load_config(ROOT / "configs" / "model.yaml", base + [
+            f"perturbation.pitch_damping={c}", "perturbation.push_from=0.1"]))
+        assert not r.traces["legs/contact"].any()
+        assert np.array_equal(r.traces["body/pitch"][t < 0.1], free.traces["body/pitch"][t < 0.1])
+        rate = np.gradient(r.traces["body/pitch"], t)
+        rms[c] = np.sqrt(np.mean(rate[t > 0.1] ** 2))
+    assert rms[8.0] < 0.8 * rms[2.0] < 0.8 * 0.95 * rms[0.0], rms
+
+
 def test_a_forward_push_moves_the_load_from_the_hind_feet_to_the_fore_feet():
     """Moments about the centre of mass: a steady forward push F at the hinge height h, balanced by the feet's
     friction, moves 2 F h / L of load from the hind to the fore feet (L the fore-hind spacing, 0.24 m at the

@@ -118,6 +118,20 @@ def test_leaned_episodes_are_reported_apart_from_the_model(tmp_path):
     assert "4 episodes (2 constant-speed ok, 2 lean probes in lean.md, 0 ramps)" in report   # every file counted
 
 
+def test_pitch_damped_episodes_are_left_out_of_the_report_and_said_so(tmp_path):
+    """perturbation.pitch_damping is a study probe: summary.csv lists the episode, no table or figure counts it."""
+    out, summary = paper_report(tmp_path, 4, """
+  - grid: {speed: [0.35], feedback.k2: [0.07], perturbation.pitch_damping: [0.0, 1.0]}
+""")
+    assert len(summary) == 2 and set(summary.pitch_damping) == {0.0, 1.0}
+    report = (out / "report.md").read_text()
+    assert "1 episodes (1 constant-speed ok, 0 ramps)" in report
+    assert "1 episodes run with perturbation.pitch_damping are left out of every table and figure." in report
+    n_fb = int(((summary.pitch_damping == 0) & summary.steady).sum())
+    share = (out / "tilt_table.md").read_text().split("predicts from the measured tilts: ")[1].split(" ")[0]
+    assert share.endswith(f"/{n_fb}"), share
+
+
 def test_gait_example_is_the_purest_then_most_typical_episode():
     from gaitsim.report import typical_episode
     cand = pd.DataFrame({"file": ["a.h5", "b.h5", "c.h5", "d.h5"], "speed": [0.4, 1.1, 1.4, 1.0],

@@ -29,7 +29,7 @@ def _analysis_config(attrs: dict) -> AnalysisConfig:
 
 def episode_params(attrs: dict) -> dict:
     """The setting an episode file was run at, from its stored config: k2, whether it is a ramp
-    (and which), the constant-speed target, seed, initial pitch and push."""
+    (and which), the constant-speed target, seed, initial pitch, push and pitch damper."""
     cfg = yaml.safe_load(attrs["config"])
     speed = cfg["speed"]
     ramp = isinstance(speed, dict)
@@ -40,7 +40,8 @@ def episode_params(attrs: dict) -> dict:
             "ramp_end": float(speed["end"]) if ramp else float("nan"),
             "speed_param": float("nan") if ramp else float(speed),
             "seed": int(cfg["seed"]), "initial_pitch": float(cfg["initial"]["pitch"]),
-            "push": float((cfg.get("perturbation") or {}).get("push", 0.0))}
+            "push": float((cfg.get("perturbation") or {}).get("push", 0.0)),
+            "pitch_damping": float((cfg.get("perturbation") or {}).get("pitch_damping", 0.0))}
 
 
 def stride_harmonics(time: np.ndarray, pitch: np.ndarray, strides_: list) -> np.ndarray:
