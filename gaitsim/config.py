@@ -199,7 +199,7 @@ class InitialConfig(_Strict):
 class PerturbationConfig(_Strict):
     """Probes of the body: one kick of the whole body's pitch rate (stability, docs/reproduction.md,
     gap 1), a steady horizontal push (the load shift of an acceleration without one, gap 5) and an
-    external pitch damper (the body's turning without changing its posture, gap 6). The push and the
+    external pitch damper (slowing the body's turning, gap 6). The push and the
     damper act over the same window, [push_from, push_until)."""
 
     time: Optional[float] = Field(None, ge=0, description="when the pitch rate is kicked, s (None = never)")

@@ -378,12 +378,11 @@ def build_report(name: str, out: str | Path) -> Path:
     first_file = df.file.iloc[0]
     # Lean probes (a steady push, perturbation.push != 0) test the paper's lean statements; they are
     # reported on their own (lean.md) and kept out of every table and figure of the unperturbed model.
-    pushed = df.push.fillna(0.0) != 0
     # an external pitch damper (perturbation.pitch_damping) is a study probe: kept out of every table and said so
     damped = df.pitch_damping.fillna(0.0) != 0 if "pitch_damping" in df else pd.Series(False, index=df.index)
     n_damped, df = int(damped.sum()), df[~damped]
     ramps = [r for r in ramps if not r.get("pitch_damping")]
-    pushed = pushed[~damped]
+    pushed = df.push.fillna(0.0) != 0
     lean, df = df[pushed & ~df.ramp], df[~pushed | df.ramp]
     st = st[st.file.isin(set(df.file))] if not st.empty else st
     const = df[~df.ramp & (df.status == "ok")]
