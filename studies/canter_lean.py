@@ -140,6 +140,8 @@ def unloading_window(folders: list[str]) -> None:
     for out in map(Path, folders):
         d = pd.read_csv(out / "summary.csv")
         d = d[d.gait.isin(["R-canter", "L-canter"]) & d.steady & (d.push == 0) & ~d.ramp & (d.k2 > 0)]
+        if "pitch_damping" not in d:
+            d = d.assign(pitch_damping=0.0)
         rows = []
         for c in d.itertuples():
             traces, _ = read_episode(out / c.file)
@@ -165,14 +167,16 @@ def unloading_window(folders: list[str]) -> None:
                 if len(loaded) < 3:
                     continue
                 w = slice(k0, k0 + loaded[-1] + 1)
-                rows.append(dict(lag=(t[j] - t[i]) / period, load=np.mean(load[w, fore] - load[w, hind]),
+                rows.append(dict(damping=c.pitch_damping, lag=(t[j] - t[i]) / period,
+                                 load=np.mean(load[w, fore] - load[w, hind]),
                                  pitch=np.degrees(np.mean(pitch[w])), rate=np.degrees(np.mean(rate[w]))))
-        r = pd.DataFrame(rows)
-        print(f"{out}: {len(r)} strides; medians: lag {r.lag.median():+.3f}, "
-              f"fore - hind load {r.load.median():+.2f} N, "
-              f"pitch {r.pitch.median():+.2f} deg, pitch rate {r.rate.median():+.1f} deg/s (+ turning nose-down); "
-              f"r(load, pitch) {np.corrcoef(r.load, r.pitch)[0, 1]:+.2f}, r(load, rate) "
-              f"{np.corrcoef(r.load, r.rate)[0, 1]:+.2f}, r(lag, load) {np.corrcoef(r.lag, r.load)[0, 1]:+.2f}")
+        for damping, r in pd.DataFrame(rows).groupby("damping"):
+            label = f"{out}" + (f", pitch damper {damping:g} N m s/rad" if damping else "")
+            print(f"{label}: {len(r)} strides; medians: lag {r.lag.median():+.3f}, "
+                  f"fore - hind load {r.load.median():+.2f} N, "
+                  f"pitch {r.pitch.median():+.2f} deg, pitch rate {r.rate.median():+.1f} deg/s (+ turning nose-down); "
+                  f"r(load, pitch) {np.corrcoef(r.load, r.pitch)[0, 1]:+.2f}, r(load, rate) "
+                  f"{np.corrcoef(r.load, r.rate)[0, 1]:+.2f}, r(lag, load) {np.corrcoef(r.lag, r.load)[0, 1]:+.2f}")
 
 
 def figure(png: str, csvs: list[str]) -> None:
