@@ -1055,8 +1055,9 @@ def _run_sweep(sweep: Sweep, out, workers, force, executor, client, progress, lo
         try:
             old = read_manifest(out)
             if old_swept == swept:  # same columns: the old figures can be reused
-                old_rows = {str(r["hash"]): {k: v for k, v in r.items() if not _isnan(v)}
-                            for r in old.to_dict("records")}
+                # empty cells are kept: a column every finished row leaves empty (a figure no episode could
+                # measure) is still a column of the resumed manifest, as of the first run's
+                old_rows = {str(r["hash"]): r for r in old.to_dict("records")}
         except Exception as exc:
             log(f"{out / MANIFEST}: unreadable ({exc}); rebuilding it from the episode files")
         reserved = set(BASE_COLUMNS) | set(swept)

@@ -103,6 +103,17 @@ def test_a_push_accelerates_the_body_by_f_over_m():
     assert 0.005 < dpitch[-1] < 0.1, dpitch[-1]   # nose-down (positive), small
 
 
+def test_an_episode_without_two_strides_has_every_summary_column():
+    """summarize: the row of an episode too short for two strides after the warm-up has the same keys as a full one."""
+    from gaitsim.analysis import summarize
+    cfg = ROOT / "configs" / "model.yaml"
+    full = run_episode(load_config(cfg, ["duration=4", "speed=0.74", "feedback.k2=0", "analysis.warmup=1"]))
+    short = run_episode(load_config(cfg, ["duration=2", "speed=0.35", "analysis.warmup=1"]))
+    a, b = summarize(full.traces, full.attrs()), summarize(short.traces, short.attrs())
+    assert a["strides"] >= 2 > b["strides"] and b["gait"] == "none"
+    assert set(a) == set(b)
+
+
 def test_a_pitch_damper_slows_the_body_s_turning_from_its_start_and_not_before():
     """perturbation.pitch_damping: in the air (dropped from 1 m) the swinging legs turn the torso back and forth; an
     external torque against the pitch rate from 0.1 s on leaves the traces as they are before then and shrinks the

@@ -132,6 +132,16 @@ def test_pitch_damped_episodes_are_left_out_of_the_report_and_said_so(tmp_path):
     assert share.endswith(f"/{n_fb}"), share
 
 
+def test_report_of_episodes_without_a_whole_stride(tmp_path):
+    """2 s with a 1 s warm-up at 0.35 m/s leaves one stride: no figure can be measured, yet every column is there
+    (empty) and the report builds."""
+    out, summary = paper_report(tmp_path, 2, """
+  - grid: {speed: [0.35], feedback.k2: [0.07]}
+""")
+    assert (summary.gait == "none").all() and summary.pitch_amplitude.isna().all() and "tilt_pair1" in summary
+    assert (out / "report.md").exists() and (out / "fig_pitch_amplitude.png").exists()
+
+
 def test_gait_example_is_the_purest_then_most_typical_episode():
     from gaitsim.report import typical_episode
     cand = pd.DataFrame({"file": ["a.h5", "b.h5", "c.h5", "d.h5"], "speed": [0.4, 1.1, 1.4, 1.0],

@@ -89,6 +89,21 @@ def _median(values) -> float:
     return float(np.median(v)) if len(v) else float("nan")
 
 
+def _stride_figures() -> dict:
+    """The figures ``summarize`` measures over the gait's strides, as they read without them (NaN, 'none', 0):
+    every row has every column, so a table of episodes that never got two strides still has them all."""
+    from gaitsim import LEGS
+    text = {"gait_counts": "", "footfall_order": "none", "leg_body": "none", "tilt_pair1": "none",
+            "tilt_pair2": "none"}
+    numbers = ["stride_period", "stride_frequency", *(f"{k}_{leg}" for leg in LEGS for k in ("duty", "cpg_duty")),
+               "duty_factor", "flight_fraction", "flight_fraction_raw", "lag1", "lag2", "rf_phase",
+               "footfall_match", "diagonality_left", "diagonality_right", "diagonality", "pitch_mean",
+               "pitch_amplitude", "pitch_1x", "pitch_2x", "pitch_pair1", "load_diff_pair1", "pitch_pair2",
+               "load_diff_pair2", "foot_slide_fore", "foot_slide_hind"]
+    return {"speed": float("nan"), "gait_strides": 0, "footfall_strides": 0, **text,
+            **dict.fromkeys(numbers, float("nan"))}
+
+
 def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None) -> dict:
     """All per-episode figures after the warm-up. Stride, duty, flight, lags, tilts and rhythm are
     measured over the strides that carry the episode's gait (the longest run's label)."""
@@ -104,7 +119,7 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     target = traces["body/speed_target"]
     row["speed_target"] = float(target[sel].mean()) if sel.any() else float("nan")
     if sel.sum() < 10:
-        row.update(gait="none", steady=False, strides=0)
+        row.update(_stride_figures(), gait="none", steady=False, strides=0)
         return row
     t = time[sel]
     x = traces["body/x"][sel]
@@ -112,7 +127,7 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
     row["strides"] = len(st)
     if len(st) < 2:
-        row.update(gait="none", steady=False)
+        row.update({**_stride_figures(), "speed": row["speed"]}, gait="none", steady=False)
         return row
     gait, steady, counts = episode_gait(st, a.steady_strides)
     row["gait"], row["steady"] = gait, steady
