@@ -25,7 +25,8 @@ from gaitsim.analysis.handover import RELATIONS, pair_handovers
 from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
                                      timeline_runs)
-from gaitsim.analysis.table import cells_with_their_gait, lag_tilt_gradient_markdown, rule_share, tilt_table_markdown
+from gaitsim.analysis.table import (GRADIENT_TITLE, cells_with_their_gait, lag_tilt_gradient_markdown, rule_share,
+                                    tilt_table_markdown)
 from gaitsim.analysis.tilt import stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
 
@@ -379,7 +380,7 @@ def build_report(name: str, out: str | Path) -> Path:
     # Lean probes (a steady push, perturbation.push != 0) test the paper's lean statements; they are
     # reported on their own (lean.md) and kept out of every table and figure of the unperturbed model.
     # an external pitch damper (perturbation.pitch_damping) is a study probe: kept out of every table and said so
-    damped = df.pitch_damping.fillna(0.0) != 0 if "pitch_damping" in df else pd.Series(False, index=df.index)
+    damped = df.pitch_damping.fillna(0.0) != 0   # collect's rows carry it (episode_params)
     n_damped, df = int(damped.sum()), df[~damped]
     ramps = [r for r in ramps if not r.get("pitch_damping")]
     pushed = df.push.fillna(0.0) != 0
@@ -426,7 +427,7 @@ def build_report(name: str, out: str | Path) -> Path:
                                        cells +
                                        "\n## Strides\n\n" + table_st +
                                        "\n## Which window of the stance explains the lag\n\n" + sens +
-                                       "\n## The rule as a gradient (no thresholds)\n\n" + gradient +
+                                       f"\n## {GRADIENT_TITLE}\n\n" + gradient +
                                        "\n## What a split pair's first lift-off follows\n\n"
                                        "The foot that landed last before the earlier swing onset of a split "
                                        "pair, seen from the leg that lifts (docs/analysis.md): a landing foot "
@@ -468,7 +469,7 @@ def build_report(name: str, out: str | Path) -> Path:
               "## Ramps (gait by stride; runs shorter than 3 strides shown as 'mixed')", "", seq,
               "## The 3x3 table", "", table_ep, cells, "### By stride", "", table_st,
               "### Which part of the pair's stance explains the lag (sign agreement)", "", sens,
-              "### The rule as a gradient (no thresholds)", "", gradient,
+              f"### {GRADIENT_TITLE}", "", gradient,
               "### The rule's agreement against the tilt threshold", "", thr,
               f"Thresholds: level if |lag| < {a.level_threshold} stride; tilt from the mean pitch over the last "
               f"{a.late_stance:.0%} of each pair's stance, level if |pitch| < {a.tilt_threshold} rad "

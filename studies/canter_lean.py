@@ -42,6 +42,7 @@ def point(i: int, **values) -> str:
     return " ".join(f"speed_map.{i}.{k}={v}" for k, v in values.items())
 
 
+CANTERS = ("R-canter", "L-canter")
 CAND7G = f"{point(8, stance_hip_target=-0.85)} {point(9, stance_hip_target=-0.975, s=1.6)}"   # on top of CAND7E
 
 
@@ -75,11 +76,20 @@ GRIDS = {
 }
 
 
-def in_phase_pair(df):
-    """Per R/L-canter row: (tilt pitch, lag) of the pair its name has in phase (pair 2 of an R-canter, pair 1 of
-    an L-canter), rad and stride."""
+def in_phase(gait):
+    """Per row of an R/L-canter ``gait`` column: the pair its name has in phase ('pair2' of an R-canter, 'pair1' of
+    an L-canter), from the names' cells of the 3x3 table."""
     import numpy as np
-    second = (df.gait == "R-canter").to_numpy()
+
+    from gaitsim.analysis.gaits import GAIT_TABLE
+    level = {g: f"pair{cell.index('level') + 1}" for cell, g in GAIT_TABLE.items() if g in CANTERS}
+    return np.array([level[g] for g in gait])
+
+
+def in_phase_pair(df):
+    """Per R/L-canter row: (tilt pitch, lag) of the pair its name has in phase, rad and stride."""
+    import numpy as np
+    second = in_phase(df.gait) == "pair2"
     return np.where(second, df.pitch_pair2, df.pitch_pair1), np.where(second, df.lag2, df.lag1)
 
 
@@ -91,7 +101,7 @@ def ramp_canter_cells(folders: list[str]) -> None:
         counts = Counter()
         for r in collect(out)[1]:
             for s in r["timeline"] if r["k2"] > 0 else []:
-                if s["gait"] in ("R-canter", "L-canter"):
+                if s["gait"] in CANTERS:
                     own = GAIT_TABLE.get((s["tilt_pair1"], s["tilt_pair2"])) == s["gait"]
                     counts[(r["ramp_kind"], own)] += 1
         for kind in ("accel", "decel"):
@@ -108,10 +118,10 @@ def in_phase_loads(folders: list[str]) -> None:
     from gaitsim.report import WINDOWS, collect
     for out in map(Path, folders):
         st = collect(out)[2]
-        canter = st.gait.isin(["R-canter", "L-canter"])
+        canter = st.gait.isin(CANTERS)
         st = st[(st.k2 > 0) & st.episode_steady & (st.gait == st.episode_gait) & canter]
         st = st[st.push.fillna(0) == 0] if "push" in st else st
-        pair = np.where(st.gait == "R-canter", "pair2", "pair1")
+        pair = in_phase(st.gait)
         lag = np.where(pair == "pair2", st.lag2, st.lag1)
         print(f"{out}: {len(st)} in-phase pair-strides, median lag {np.nanmedian(lag):+.3f}")
         for w in sorted(WINDOWS, reverse=True):
@@ -136,10 +146,12 @@ def unloading_window(folders: list[str]) -> None:
     import numpy as np
     import pandas as pd
 
+    from gaitsim.analysis.events import _rising_index
+    from gaitsim.analysis.gaits import PAIRS
     from gaitsim.record import read_episode
     for out in map(Path, folders):
         d = pd.read_csv(out / "summary.csv")
-        d = d[d.gait.isin(["R-canter", "L-canter"]) & d.steady & (d.push == 0) & ~d.ramp & (d.k2 > 0)]
+        d = d[d.gait.isin(CANTERS) & d.steady & (d.push == 0) & ~d.ramp & (d.k2 > 0)]
         if "pitch_damping" not in d:
             d = d.assign(pitch_damping=0.0)
         rows = []
@@ -148,8 +160,9 @@ def unloading_window(folders: list[str]) -> None:
             t, swing, load = traces["time"], traces["legs/swing"].astype(bool), traces["legs/load"]
             pitch = traces["body/pitch"]
             rate = np.gradient(pitch, t)
-            fore, hind = (0, 3) if c.gait == "R-canter" else (1, 2)   # LF+RH / RF+LH (legs LF, RF, LH, RH)
-            onset = {k: np.flatnonzero(~swing[:-1, k] & swing[1:, k]) + 1 for k in (fore, hind)}
+            fore, hind = PAIRS[in_phase([c.gait])[0]]
+            rising = _rising_index(swing)   # per leg, the samples where its swing flag turns on
+            onset = {k: rising[k] for k in (fore, hind)}
             of = onset[fore][t[onset[fore]] > 5.0]
             if len(of) < 3 or not len(onset[hind]):
                 continue
@@ -190,7 +203,7 @@ def figure(png: str, csvs: list[str]) -> None:
     from gaitsim.config import load_config
     level = load_config(CAND7E_MODEL).analysis.tilt_threshold   # the 3x3 table's level band, rad
     df = pd.concat([pd.read_csv(c) for c in csvs])
-    df = df[(df.k2 > 0) & df.steady & df.gait.isin(["R-canter", "L-canter"])]
+    df = df[(df.k2 > 0) & df.steady & df.gait.isin(CANTERS)]
     tilt, lag = in_phase_pair(df)
     deg = np.degrees
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.6), constrained_layout=True)

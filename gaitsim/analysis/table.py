@@ -38,7 +38,7 @@ def rule_share_by_gait(df: pd.DataFrame) -> dict[str, tuple[int, int]]:
     d = _rule_episodes(df)
     if d.empty:
         return {}
-    order = {g: i for i, g in enumerate(GAIT_TABLE.values())}
+    order = {g: i for i, g in enumerate(GAITS)}
     groups = sorted(d.assign(ok=obeys_rule(d)).groupby("gait").ok, key=lambda kv: order.get(kv[0], len(order)))
     return {g: (int(ok.sum()), len(ok)) for g, ok in groups}
 
@@ -60,14 +60,16 @@ def lag_tilt_gradient(df: pd.DataFrame) -> pd.DataFrame:
     if d.empty or not need <= set(d.columns):
         return pd.DataFrame(columns=cols)
     d = d[d.gait.isin(GAITS) & np.isfinite(d[sorted(need)].astype(float)).all(axis=1)]
+    if d.empty:
+        return pd.DataFrame(columns=cols)
     named = {g: cell for cell, g in GAIT_TABLE.items()}
-    pairs = pd.DataFrame([{"gait": g, "pair": ROLE[named[g][k]], "tilt": float(getattr(r, f"pitch_pair{k + 1}")),
-                           "lag": float(getattr(r, f"lag{k + 1}"))}
-                          for r in d.itertuples() for g in [r.gait] for k in (0, 1)])
+    pairs = pd.DataFrame([{"gait": r.gait, "pair": ROLE[named[r.gait][k]],
+                           "tilt": float(getattr(r, f"pitch_pair{k + 1}")), "lag": float(getattr(r, f"lag{k + 1}"))}
+                          for r in d.itertuples() for k in (0, 1)])
     rows = []
     for role in ROLE.values():
         for g in [*GAITS, "all"]:
-            sub = pairs[(pairs.pair == role) & ((pairs.gait == g) | (g == "all"))] if len(pairs) else pairs
+            sub = pairs[(pairs.pair == role) & ((pairs.gait == g) | (g == "all"))]
             if sub.empty:
                 continue
             x, y = sub.tilt.to_numpy(), sub.lag.to_numpy()
@@ -81,6 +83,7 @@ def lag_tilt_gradient(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=cols)
 
 
+GRADIENT_TITLE = "The rule as a gradient (no thresholds)"   # its section's heading in every table file
 GRADIENT_INTRO = ("Steady episodes: each pair by the role its gait's name gives it (in phase, fore leg first, hind "
                   "leg first), its pitch over the pair's stance (the 3x3 table's tilt, + nose-down) against its "
                   "lag (+ fore leg first). The rule's way: nose-down, lag < 0; nose-up, lag > 0. Slope and r are "
@@ -241,5 +244,4 @@ def tilt_table_markdown(df: pd.DataFrame) -> str:
 def rule_tables_markdown(df: pd.DataFrame) -> str:
     """The 3x3 table (``tilt_table_markdown``) and, under it, the rule read as a gradient
     (``lag_tilt_gradient_markdown``): what ``gaitsim classify --table`` writes."""
-    return (tilt_table_markdown(df) + "\n## The rule as a gradient (no thresholds)\n\n"
-            + lag_tilt_gradient_markdown(df))
+    return tilt_table_markdown(df) + f"\n## {GRADIENT_TITLE}\n\n" + lag_tilt_gradient_markdown(df)
