@@ -27,7 +27,7 @@ from gaitsim.analysis.summary import (_analysis_config, episode_params, establis
                                      timeline_runs)
 from gaitsim.analysis.table import (GRADIENT_TITLE, cells_with_their_gait, lag_tilt_gradient_markdown, rule_share,
                                     tilt_table_markdown)
-from gaitsim.analysis.tilt import stride_tilts, tilt_state
+from gaitsim.analysis.tilt import stance_differences, stride_tilts, tilt_state
 from gaitsim.record import EpisodeFileError, read_episode
 
 
@@ -63,6 +63,7 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
             st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
             windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
             chosen = windows.get(a.late_stance) or stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
+            stances = stance_differences(traces, st)
             feet = episode_footfalls(traces, st, a.level_threshold)
             hands = pair_handovers(traces, st)
             for i, (s_, tl) in enumerate(zip(st, chosen)):
@@ -72,7 +73,8 @@ def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
                        "episode_gait": s.get("gait"), "episode_steady": bool(s.get("steady")),
                        "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
                        "pitch_pair1": tl[2], "pitch_pair2": tl[3],
-                       "load_diff_pair1": tl[4], "load_diff_pair2": tl[5], "period": s_.period}
+                       "load_diff_pair1": tl[4], "load_diff_pair2": tl[5],
+                       "stance_diff_pair1": stances[i][0], "stance_diff_pair2": stances[i][1], "period": s_.period}
                 for pair, (first, rel, delay) in hands[i].items():
                     row.update({f"first_{pair}": first, f"handover_{pair}": rel, f"handover_delay_{pair}": delay})
                 for w, rows_w in windows.items():
@@ -421,7 +423,7 @@ def build_report(name: str, out: str | Path) -> Path:
     sens = window_sensitivity(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     thr = threshold_sensitivity(st[st.k2 > 0], fb) if not st.empty else "(no strides)\n"
     hand = handover_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
-    gradient = lag_tilt_gradient_markdown(fb)
+    gradient = lag_tilt_gradient_markdown(const)   # k2 > 0 by itself; the k2 = 0 episodes are its control
     (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
                                        cells +

@@ -139,50 +139,59 @@ def in_phase_loads(folders: list[str]) -> None:
                   f"pitch {np.mean((lg > 0) == (p < 0)):.0%}")
 
 
-def unloading_window(folders: list[str]) -> None:
-    """For each finished main job's steady unperturbed R/L-canters, stride by stride: the in-phase pair's feet from
-    their peak combined load to the last sample either foot is loaded (> 1 N) before the pair's first swing onset;
-    over that window the mean fore - hind load, pitch and pitch rate, against the pair's lag (+ fore first)."""
+def _unloading_strides(out: Path):
+    """Per stride of a finished main job's steady unperturbed R/L-canters: the in-phase pair's feet from their peak
+    combined load to the last sample either foot is loaded (> 1 N) before the pair's first swing onset. Yields
+    (summary row, traces, attributes, fore leg, hind leg, window slice, lag in strides (+ fore first), the two
+    swing-onset samples (fore, hind), stride period)."""
     import numpy as np
     import pandas as pd
 
     from gaitsim.analysis.events import _rising_index
     from gaitsim.analysis.gaits import PAIRS
     from gaitsim.record import read_episode
-    for out in map(Path, folders):
-        d = pd.read_csv(out / "summary.csv")
-        d = d[d.gait.isin(CANTERS) & d.steady & (d.push == 0) & ~d.ramp & (d.k2 > 0)]
-        if "pitch_damping" not in d:
-            d = d.assign(pitch_damping=0.0)
-        rows = []
-        for c in d.itertuples():
-            traces, _ = read_episode(out / c.file)
-            t, swing, load = traces["time"], traces["legs/swing"].astype(bool), traces["legs/load"]
-            pitch = traces["body/pitch"]
-            rate = np.gradient(pitch, t)
-            fore, hind = PAIRS[in_phase([c.gait])[0]]
-            rising = _rising_index(swing)   # per leg, the samples where its swing flag turns on
-            onset = {k: rising[k] for k in (fore, hind)}
-            of = onset[fore][t[onset[fore]] > 5.0]
-            if len(of) < 3 or not len(onset[hind]):
+    d = pd.read_csv(out / "summary.csv")
+    d = d[d.gait.isin(CANTERS) & d.steady & (d.push == 0) & ~d.ramp & (d.k2 > 0)]
+    if "pitch_damping" not in d:
+        d = d.assign(pitch_damping=0.0)
+    for c in d.itertuples():
+        traces, attrs = read_episode(out / c.file)
+        t, swing, load = traces["time"], traces["legs/swing"].astype(bool), traces["legs/load"]
+        fore, hind = PAIRS[in_phase([c.gait])[0]]
+        rising = _rising_index(swing)   # per leg, the samples where its swing flag turns on
+        onset = {k: rising[k] for k in (fore, hind)}
+        of = onset[fore][t[onset[fore]] > 5.0]
+        if len(of) < 3 or not len(onset[hind]):
+            continue
+        period = float(np.median(np.diff(t[of])))
+        for i in of:
+            j = onset[hind][np.argmin(abs(t[onset[hind]] - t[i]))]
+            if abs(t[j] - t[i]) > 0.3 * period:
                 continue
-            period = float(np.median(np.diff(t[of])))
-            for i in of:
-                j = onset[hind][np.argmin(abs(t[onset[hind]] - t[i]))]
-                if abs(t[j] - t[i]) > 0.3 * period:
-                    continue
-                a, b = np.searchsorted(t, t[min(i, j)] - 0.55 * period), min(i, j)
-                both = load[a:b, fore] + load[a:b, hind]
-                if both.max() <= 0:
-                    continue
-                k0 = a + int(np.argmax(both))
-                loaded = np.flatnonzero(both[k0 - a:] > 1.0)
-                if len(loaded) < 3:
-                    continue
-                w = slice(k0, k0 + loaded[-1] + 1)
-                rows.append(dict(damping=c.pitch_damping, lag=(t[j] - t[i]) / period,
-                                 load=np.mean(load[w, fore] - load[w, hind]),
-                                 pitch=np.degrees(np.mean(pitch[w])), rate=np.degrees(np.mean(rate[w]))))
+            a, b = np.searchsorted(t, t[min(i, j)] - 0.55 * period), min(i, j)
+            both = load[a:b, fore] + load[a:b, hind]
+            if both.max() <= 0:
+                continue
+            k0 = a + int(np.argmax(both))
+            loaded = np.flatnonzero(both[k0 - a:] > 1.0)
+            if len(loaded) < 3:
+                continue
+            yield c, traces, attrs, fore, hind, slice(k0, k0 + loaded[-1] + 1), (t[j] - t[i]) / period, (i, j), period
+
+
+def unloading_window(folders: list[str]) -> None:
+    """For each finished main job's steady unperturbed R/L-canters, stride by stride, over the window the in-phase
+    pair's feet unload in (``_unloading_strides``): the mean fore - hind load, pitch and pitch rate, against the
+    pair's lag (+ fore first)."""
+    import numpy as np
+    import pandas as pd
+    for out in map(Path, folders):
+        rows = []
+        for c, traces, _, fore, hind, w, lag, _, _ in _unloading_strides(out):
+            t, load, pitch = traces["time"], traces["legs/load"], traces["body/pitch"]
+            rate = np.gradient(pitch, t)
+            rows.append(dict(damping=c.pitch_damping, lag=lag, load=np.mean(load[w, fore] - load[w, hind]),
+                             pitch=np.degrees(np.mean(pitch[w])), rate=np.degrees(np.mean(rate[w]))))
         for damping, r in pd.DataFrame(rows).groupby("damping"):
             label = f"{out}" + (f", pitch damper {damping:g} N m s/rad" if damping else "")
             print(f"{label}: {len(r)} strides; medians: lag {r.lag.median():+.3f}, "
@@ -190,6 +199,74 @@ def unloading_window(folders: list[str]) -> None:
                   f"pitch {r.pitch.median():+.2f} deg, pitch rate {r.rate.median():+.1f} deg/s (+ turning nose-down); "
                   f"r(load, pitch) {np.corrcoef(r.load, r.pitch)[0, 1]:+.2f}, r(load, rate) "
                   f"{np.corrcoef(r.load, r.rate)[0, 1]:+.2f}, r(lag, load) {np.corrcoef(r.lag, r.load)[0, 1]:+.2f}")
+
+
+def decompose(folders: list[str], settled: bool = False) -> None:
+    """For each finished main job's steady unperturbed R/L-canters, over the window the in-phase pair's feet unload
+    in: each foot's load rebuilt from its leg's commands, treating the foot as massless and at rest, load =
+    F cos(a) - (tau / L) sin(a) (F the knee force along the leg, + extending; tau the hip torque, + forward; L the
+    leg length; a the leg's angle from the vertical, + foot forward, = hip angle - pitch), and the fore - hind
+    difference split into the knee's spring and damper parts and the hip's spring and damper parts, with the pair's
+    leg lengths and angles: which part makes the pair hind-loaded late while the body is tilted nose-down?"""
+    import numpy as np
+    import pandas as pd
+    import yaml
+    for out in map(Path, folders):
+        rows = []
+        for c, traces, attrs, fore, hind, w, lag, onsets, period in _unloading_strides(out):
+            stance = yaml.safe_load(attrs["config"])["pd"]["stance"]   # both feet are in stance in the window
+            t = traces["time"]
+            # the samples of the window with both feet on the ground: a foot in the air has no load but its leg
+            # still commands a force, and its lower leg's weight (2.5 N) no longer cancels in the difference
+            both = np.zeros(len(t), bool)
+            both[w] = True
+            both &= (traces["legs/load"][:, fore] > 3.0) & (traces["legs/load"][:, hind] > 3.0)
+            full = both.copy()
+            if settled:   # and 7 samples (14 ms) from either foot's landing or lift-off: no landing spike
+                for k in range(1, 8):
+                    both &= np.roll(full, k) & np.roll(full, -k)
+            if both.sum() < 3:
+                continue
+            w = both
+            row = dict(lag=lag, load=0.0, rebuilt=0.0, samples=int(both.sum()))
+            for leg, sign in ((fore, 1), (hind, -1)):
+                length, hip = traces["legs/length"][:, leg], traces["legs/hip_angle"][:, leg]
+                a = hip - traces["body/pitch"]
+                knee_d = -stance["length_kd"] * np.gradient(length, t)
+                hip_d = -stance["hip_kd"] * np.gradient(hip, t)
+                f, tau = traces["legs/knee_force"][:, leg], traces["legs/hip_torque"][:, leg]
+                parts = dict(knee_spring=(f - knee_d) * np.cos(a), knee_damper=knee_d * np.cos(a),
+                             hip_spring=-(tau - hip_d) / length * np.sin(a), hip_damper=-hip_d / length * np.sin(a))
+                for k, v in parts.items():
+                    row[k] = row.get(k, 0.0) + sign * np.mean(v[w])
+                row["rebuilt"] += sign * np.mean(sum(parts.values())[w])
+                row["load"] += sign * np.mean(traces["legs/load"][w, leg])
+                name = "fore" if sign > 0 else "hind"
+                row[f"length_{name}"] = np.mean(length[w])
+                row[f"angle_{name}"] = np.degrees(np.mean(a[w]))
+            row["pitch"] = np.degrees(np.mean(traces["body/pitch"][w]))
+            # the pair's touchdowns: each foot's first sample on the ground and in stance after its previous
+            # swing onset; + fore first, in strides, as the lag
+            landed = []
+            for leg, onset in zip((fore, hind), onsets):
+                sw = traces["legs/swing"][:, leg].astype(bool)
+                prev = np.flatnonzero(sw[:onset] & ~np.r_[False, sw[:onset - 1]])
+                down = np.flatnonzero(~sw[prev[-1]:onset] & traces["legs/contact"][prev[-1]:onset, leg]) if len(prev) \
+                    else []
+                landed.append(t[prev[-1] + down[0]] if len(down) else np.nan)
+            row["touchdown_lag"] = (landed[1] - landed[0]) / period
+            row["stance_diff"] = (t[onsets[0]] - landed[0] - (t[onsets[1]] - landed[1])) / period   # fore - hind
+            rows.append(row)
+        r = pd.DataFrame(rows)
+        print(f"{out}: {len(r)} strides; medians over the unloading window (fore - hind, N):")
+        for k in ("load", "rebuilt", "knee_spring", "knee_damper", "hip_spring", "hip_damper"):
+            print(f"  {k:12s} {r[k].median():+6.2f}  r(lag, {k}) {np.corrcoef(r.lag, r[k])[0, 1]:+.2f}")
+        print(f"  touchdown lag {r.touchdown_lag.median():+.3f} (r with the lift-off lag "
+              f"{np.corrcoef(r.lag, r.touchdown_lag)[0, 1]:+.2f}); stance fore - hind {r.stance_diff.median():+.3f} "
+              f"stride")
+        print(f"  lag {r.lag.median():+.3f}; pitch {r.pitch.median():+.2f} deg; leg length fore "
+              f"{1000 * r.length_fore.median():.1f} mm, hind {1000 * r.length_hind.median():.1f} mm; leg angle "
+              f"fore {r.angle_fore.median():+.1f} deg, hind {r.angle_hind.median():+.1f} deg")
 
 
 def figure(png: str, csvs: list[str]) -> None:
@@ -228,6 +305,8 @@ if __name__ == "__main__":
         sys.exit(ramp_canter_cells(sys.argv[2:]))
     if sys.argv[1:2] == ["unloading"]:
         sys.exit(unloading_window(sys.argv[2:]))
+    if sys.argv[1:2] == ["decompose"]:
+        sys.exit(decompose(sys.argv[2:]))
     if sys.argv[1:2] == ["loads"]:
         sys.exit(in_phase_loads(sys.argv[2:]))
     if sys.argv[1:2] == ["figure"]:

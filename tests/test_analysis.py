@@ -103,6 +103,30 @@ def test_lag_tilt_gradient_reads_each_pair_by_the_role_its_gait_name_gives_it():
     assert np.isnan(g.loc[("all", "in phase")].slope) and g.loc[("all", "in phase")].pairs == 4
     assert "| R-canter | in phase | 4 | -0.0349 | -1.00 | 4/4 | +0.00 to +1.15 |" in lag_tilt_gradient_markdown(
         pd.DataFrame(rows))
+    assert "fore - hind stance" not in lag_tilt_gradient_markdown(pd.DataFrame(rows))   # no stance columns
+
+
+def test_stance_gradient_counts_the_fore_stance_longer_when_nose_down_and_has_a_k2_0_control():
+    """The stance reading's rule is the pitch's sign (nose-down: fore stance longer), the lag's the opposite; the
+    k2 = 0 trots are read apart, as the control line, and never enter the k2 > 0 table."""
+    base = {"steady": True, "ramp": False, "status": "ok", "tilt_pair1": "up", "tilt_pair2": "level"}
+    rows = [{**base, "k2": 0.07, "gait": "R-canter", "pitch_pair1": -0.03, "lag1": 0.12, "stance_diff_pair1": -0.01,
+             "pitch_pair2": p, "lag2": 0.02, "stance_diff_pair2": 0.1 * p} for p in (0.005, 0.01, 0.015)]
+    rows += [{**base, "k2": 0.0, "gait": "trot", "pitch_pair1": p, "lag1": 0.0, "stance_diff_pair1": -0.05 * p,
+              "pitch_pair2": p, "lag2": 0.0, "stance_diff_pair2": -0.05 * p} for p in (-0.01, 0.01, 0.02)]
+    df = pd.DataFrame(rows)
+    lag = lag_tilt_gradient(df).set_index(["gait", "pair"])
+    stance = lag_tilt_gradient(df, "stance").set_index(["gait", "pair"])
+    assert lag.loc[("R-canter", "in phase")].rule_sign == 0       # lags fore first while nose-down
+    assert stance.loc[("R-canter", "in phase")].rule_sign == 3    # ... while its fore stance is the longer
+    assert stance.loc[("R-canter", "in phase")].slope == pytest.approx(0.1)
+    assert stance.loc[("R-canter", "fore first")].rule_sign == 3
+    assert ("trot", "in phase") not in stance.index
+    control = lag_tilt_gradient(df, "stance", feedback=False).set_index(["gait", "pair"])
+    assert control.loc[("trot", "in phase")].pairs == 6 and control.loc[("trot", "in phase")].rule_sign == 0
+    md = lag_tilt_gradient_markdown(df)
+    assert "| R-canter | in phase | 3 | +0.00175 | +1.00 | 3/3 | +0.29 to +0.86 |" in md
+    assert "Control without load feedback (k2 = 0, steady trots)" in md and "the rule's way 0/6 pairs" in md
 
 
 def test_tilt_table_leaves_out_k2_0_ramps_and_failed_episodes():
@@ -183,6 +207,46 @@ def test_swing_onsets_are_refined_below_the_record_step():
     assert np.allclose(got, t_on, atol=1e-9)
     coarse = np.array([o[0] for o in swing_onsets({"time": t, "legs/swing": yf > 0})])  # no flexor trace
     assert np.all(coarse > t_on) and np.all(coarse - t_on < 0.002 + 1e-12)
+
+
+def test_swing_ends_are_refined_below_the_record_step():
+    """A flexor output falling linearly to 0 at t_end gives t_end back, not the next 2 ms sample."""
+    from gaitsim.analysis.events import swing_ends
+    t = np.arange(0, 1.0, 0.002)
+    t_end = np.array([0.1513, 0.3007, 0.4519, 0.7001])          # between samples
+    yf = np.stack([np.clip(30.0 * (x - t), 0, None) * (t > x - 0.1) for x in t_end], axis=1)
+    tr = {"time": t, "legs/swing": yf > 0, "cpg/flexor": yf}
+    got = np.array([e[0] for e in swing_ends(tr)])
+    assert np.allclose(got, t_end, atol=1e-9)
+    coarse = np.array([e[0] for e in swing_ends({"time": t, "legs/swing": yf > 0})])  # no flexor trace
+    assert np.all(coarse > t_end) and np.all(coarse - t_end < 0.002 + 1e-12)
+
+
+def test_stance_difference_is_the_fore_minus_hind_stance_and_the_lag_is_the_touchdown_offset_minus_it():
+    """An R-canter whose split pair's fore leg (RF) lands 0.10 stride before its hind leg (LH) and stays 0.03
+    stride longer: it lifts 0.07 stride first, lag +0.07 = touchdown offset 0.10 - stance difference 0.03; the
+    in-phase pair's legs swing alike (difference 0)."""
+    from gaitsim.analysis.tilt import stance_differences
+    period, dt = 0.5, 0.0005
+    t = np.arange(0, 10.0, dt)
+    swing = np.zeros((len(t), 4), bool)
+    # (onset phase, swing length) per leg, LF RF LH RH; RF's swing 0.03 stride shorter than LH's, with
+    # RF's onset 0.07 before LH's: RF lands 0.10 before LH
+    legs = [(0.0, 0.3), (0.5, 0.27), (0.57, 0.30), (0.0, 0.3)]
+    for j, (ph, sw) in enumerate(legs):
+        for k in range(-1, int(10 / period) + 1):
+            t0 = (k + ph) * period
+            swing[(t >= t0) & (t < t0 + sw * period), j] = True
+    tr = {"time": t, "legs/swing": swing}
+    st = strides(rising_edges(swing, t), 0.05, t_from=1.0)
+    assert {s.gait for s in st} == {"R-canter"}
+    d = np.array(stance_differences(tr, st))
+    assert np.allclose(d[:, 0], 0.03, atol=2 * dt / period)   # pair 1 (RF, LH): RF's stance 0.03 longer
+    assert np.allclose(d[:, 1], 0.0, atol=2 * dt / period)
+    lag1 = np.array([s.lag1 for s in st])
+    assert np.allclose(lag1, 0.07, atol=2 * dt / period)
+    touchdown = 0.10
+    assert np.allclose(lag1, touchdown - d[:, 0], atol=2 * dt / period)
 
 
 def test_level_threshold_sensitivity_renames_from_the_lags():

@@ -40,6 +40,29 @@ def swing_onsets(traces: dict) -> list[np.ndarray]:
     return out
 
 
+def swing_ends(traces: dict) -> list[np.ndarray]:
+    """Per leg: the times the CPG's swing phase ends (flexor output y_f falling to zero), refined below one
+    sample as ``swing_onsets`` refines the onsets: the flexor's fall over its last two positive samples extended
+    forward to zero, kept inside the sample interval where the flag turned. Without ``cpg/flexor`` the sampled
+    flag's falling edges are returned."""
+    time, yf = traces["time"], traces.get("cpg/flexor")
+    swing = np.asarray(traces["legs/swing"], dtype=bool)
+    if yf is None or len(time) < 3:
+        return falling_edges(swing, time)
+    yf = np.asarray(yf)
+    out = []
+    for j, idx in enumerate(_rising_index(~swing)):
+        t_end = time[idx].astype(float)
+        ok = idx >= 2
+        i = idx[ok]   # the first sample out of swing; i - 1 and i - 2 the last two in it
+        dt = time[i] - time[i - 1]
+        slope = (yf[i - 1, j] - yf[i - 2, j]) / (time[i - 1] - time[i - 2])
+        ahead = np.where(slope < 0, yf[i - 1, j] / np.where(slope < 0, -slope, 1.0), dt)
+        t_end[ok] = time[i - 1] + np.clip(ahead, 0.0, dt)
+        out.append(t_end)
+    return out
+
+
 def falling_edges(flags: np.ndarray, time: np.ndarray) -> list[np.ndarray]:
     return rising_edges(~np.asarray(flags, dtype=bool), time)
 

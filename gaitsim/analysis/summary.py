@@ -11,7 +11,7 @@ import yaml
 from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, circular_mean, episode_footfalls, stance
 from gaitsim.analysis.gaits import episode_gait, strides
-from gaitsim.analysis.tilt import stride_tilts
+from gaitsim.analysis.tilt import stance_differences, stride_tilts
 from gaitsim.config import AnalysisConfig
 from gaitsim.record import read_episode
 
@@ -99,7 +99,7 @@ def _stride_figures() -> dict:
                "duty_factor", "flight_fraction", "flight_fraction_raw", "lag1", "lag2", "rf_phase",
                "footfall_match", "diagonality_left", "diagonality_right", "diagonality", "pitch_mean",
                "pitch_amplitude", "pitch_1x", "pitch_2x", "pitch_pair1", "load_diff_pair1", "pitch_pair2",
-               "load_diff_pair2", "foot_slide_fore", "foot_slide_hind"]
+               "load_diff_pair2", "stance_diff_pair1", "stance_diff_pair2", "foot_slide_fore", "foot_slide_hind"]
     return {"speed": float("nan"), "gait_strides": 0, "footfall_strides": 0, **text,
             **dict.fromkeys(numbers, float("nan"))}
 
@@ -176,6 +176,9 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
         row[f"tilt_{name}"] = Counter(states).most_common(1)[0][0] if states else "none"
         row[f"pitch_{name}"] = _median([r[2 + k] for r in tilts])
         row[f"load_diff_{name}"] = _median([r[4 + k] for r in tilts])
+    stances = stance_differences(traces, mine)   # fore - hind stance, stride: what the load feedback itself does
+    for k, name in enumerate(("pair1", "pair2")):
+        row[f"stance_diff_{name}"] = _median([r[k] for r in stances])
     row.update(_foot_slides(traces, attrs, a.warmup))
     return row
 

@@ -46,17 +46,28 @@ def rule_share_by_gait(df: pd.DataFrame) -> dict[str, tuple[int, int]]:
 ROLE = {"up": "fore first", "level": "in phase", "down": "hind first"}  # a pair's lag as its gait's name has it
 
 
-def lag_tilt_gradient(df: pd.DataFrame) -> pd.DataFrame:
+# What a pair's tilt is read against: its lag (+ fore leg first; the rule's way is the opposite sign of the pitch),
+# or its fore - hind stance duration (the load feedback's own effect; the rule's way is the pitch's sign).
+MEASURES = {"lag": ("lag{k}", -1), "stance": ("stance_diff_pair{k}", +1)}
+
+
+def lag_tilt_gradient(df: pd.DataFrame, measure: str = "lag", feedback: bool = True) -> pd.DataFrame:
     """The rule read as a gradient, without the tilt and lag thresholds. Each pair of a steady episode has the
     role its gait's name gives it (in phase, fore leg first, hind leg first: the cell of Fig. 5c the gait is
-    named from); per gait and role: the least-squares slope of the pair's lag on the pitch over its stance
-    (stride per rad, across the gait's episodes), Pearson's r, and how many pairs lag the rule's way (pitch > 0,
-    nose-down, loads the fore leg, whose swing then starts later: lag < 0; nose-up, lag > 0). A row "all" per
-    role pools the gaits (sign count only). The 3x3 table asks whether an in-phase pair's tilt lies in the level
-    band; this asks whether its small lag still follows its tilt, as the rule's mechanism says it should."""
-    d = _steady(df)
+    named from); per gait and role: the least-squares slope of the pair's ``measure`` on the pitch over its stance
+    (stride per rad, across the gait's episodes), Pearson's r, and how many pairs go the rule's way. For the lag
+    (``measure="lag"``): pitch > 0, nose-down, loads the fore leg, whose swing then starts later: lag < 0;
+    nose-up, lag > 0. For ``measure="stance"`` the fore minus hind stance duration (``tilt.stance_differences``):
+    nose-down, the fore stance longer (> 0). A row "all" per role pools the gaits (sign count only). The 3x3
+    table asks whether an in-phase pair's tilt lies in the level band; this asks whether its small lag still
+    follows its tilt, as the rule's mechanism says it should; the stance reading asks whether the feedback
+    lengthens the loaded leg's stance even where the lag, the offset the pair landed with, does not follow.
+    ``feedback=False``: the same on the steady k2 = 0 episodes (trots), the control: what the stance differences
+    do without the load feedback."""
+    column, way = MEASURES[measure]
+    d = _steady(df, feedback)
     cols = ["gait", "pair", "pairs", "slope", "r", "rule_sign", "tilt_min", "tilt_max"]
-    need = {"pitch_pair1", "pitch_pair2", "lag1", "lag2"}
+    need = {"pitch_pair1", "pitch_pair2", column.format(k=1), column.format(k=2)}
     if d.empty or not need <= set(d.columns):
         return pd.DataFrame(columns=cols)
     d = d[d.gait.isin(GAITS) & np.isfinite(d[sorted(need)].astype(float)).all(axis=1)]
@@ -64,7 +75,8 @@ def lag_tilt_gradient(df: pd.DataFrame) -> pd.DataFrame:
         return pd.DataFrame(columns=cols)
     named = {g: cell for cell, g in GAIT_TABLE.items()}
     pairs = pd.DataFrame([{"gait": r.gait, "pair": ROLE[named[r.gait][k]],
-                           "tilt": float(getattr(r, f"pitch_pair{k + 1}")), "lag": float(getattr(r, f"lag{k + 1}"))}
+                           "tilt": float(getattr(r, f"pitch_pair{k + 1}")),
+                           "y": float(getattr(r, column.format(k=k + 1)))}
                           for r in d.itertuples() for k in (0, 1)])
     rows = []
     for role in ROLE.values():
@@ -72,13 +84,13 @@ def lag_tilt_gradient(df: pd.DataFrame) -> pd.DataFrame:
             sub = pairs[(pairs.pair == role) & ((pairs.gait == g) | (g == "all"))]
             if sub.empty:
                 continue
-            x, y = sub.tilt.to_numpy(), sub.lag.to_numpy()
+            x, y = sub.tilt.to_numpy(), sub.y.to_numpy()
             # pooled over gaits, slope and r would mostly measure the gaits' clusters: the sign count only
             varied = g != "all" and len(x) >= 3 and np.ptp(x) > 0 and np.ptp(y) > 0
             rows.append({"gait": g, "pair": role, "pairs": len(x),
                          "slope": float(np.polyfit(x, y, 1)[0]) if varied else np.nan,
                          "r": float(np.corrcoef(x, y)[0, 1]) if varied else np.nan,
-                         "rule_sign": int((np.sign(y) == -np.sign(x)).sum()),
+                         "rule_sign": int((np.sign(y) == way * np.sign(x)).sum()),
                          "tilt_min": float(x.min()), "tilt_max": float(x.max())})
     return pd.DataFrame(rows, columns=cols)
 
@@ -88,18 +100,40 @@ GRADIENT_INTRO = ("Steady episodes: each pair by the role its gait's name gives 
                   "leg first), its pitch over the pair's stance (the 3x3 table's tilt, + nose-down) against its "
                   "lag (+ fore leg first). The rule's way: nose-down, lag < 0; nose-up, lag > 0. Slope and r are "
                   "across the gait's episodes (gaitsim.analysis.table.lag_tilt_gradient).\n\n")
+STANCE_INTRO = ("The same pairs, the pitch against the fore minus hind stance duration (the CPG's stance, from "
+                "each leg's swing end to the swing onset the lag takes; episode medians): what the load feedback "
+                "itself does. The rule's way: nose-down, the fore stance longer (> 0); nose-up, shorter. The lag is "
+                "the touchdown offset minus this difference (docs/analysis.md), so a pair can lag against its "
+                "tilt while the feedback lengthens the right leg's stance.\n\n")
 
 
 def lag_tilt_gradient_markdown(df: pd.DataFrame) -> str:
-    """``lag_tilt_gradient`` as a Markdown table under a line saying what it holds; slopes in stride per degree
-    and tilts in degrees (prose units)."""
+    """``lag_tilt_gradient`` as Markdown tables under a line saying what each holds, the lag's and (where the
+    episodes carry stance differences) the stance durations'; slopes in stride per degree and tilts in degrees
+    (prose units)."""
     g = lag_tilt_gradient(df)
     if g.empty:
         return "(no steady k2 > 0 episodes with pair tilts)\n"
-    lines = [GRADIENT_INTRO + "| gait | pair (as named) | pairs | lag per degree of tilt [stride/deg] | Pearson r | "
-             "lag the rule's way | tilt range [deg] |", "|---|---|---|---|---|---|---|"]
+    out = GRADIENT_INTRO + _gradient_rows(g, "lag", 4)
+    stance = lag_tilt_gradient(df, "stance")
+    if not stance.empty:   # stance differences are tens of times smaller than lags: one more digit
+        out += "\n" + STANCE_INTRO + _gradient_rows(stance, "fore - hind stance", 5)
+        control = lag_tilt_gradient(df, "stance", feedback=False)
+        control = control[(control.gait == "trot") & (control.pair == "in phase")]
+        for r in control.itertuples():
+            slope = f"{r.slope * math.pi / 180:+.5f}" if np.isfinite(r.slope) else "-"
+            corr = f"{r.r:+.2f}" if np.isfinite(r.r) else "-"
+            out += (f"\nControl without load feedback (k2 = 0, steady trots): fore - hind stance per degree of tilt "
+                    f"{slope} stride/deg (r {corr}), the rule's way {r.rule_sign}/{r.pairs} pairs, tilts "
+                    f"{math.degrees(r.tilt_min):+.2f} to {math.degrees(r.tilt_max):+.2f} deg.\n")
+    return out
+
+
+def _gradient_rows(g: pd.DataFrame, what: str, digits: int) -> str:
+    lines = [f"| gait | pair (as named) | pairs | {what} per degree of tilt [stride/deg] | Pearson r | "
+             f"{what} the rule's way | tilt range [deg] |", "|---|---|---|---|---|---|---|"]
     for r in g.itertuples():
-        slope = f"{r.slope * math.pi / 180:+.4f}" if np.isfinite(r.slope) else "-"
+        slope = f"{r.slope * math.pi / 180:+.{digits}f}" if np.isfinite(r.slope) else "-"
         corr = f"{r.r:+.2f}" if np.isfinite(r.r) else "-"
         lines.append(f"| {r.gait} | {r.pair} | {r.pairs} | {slope} | {corr} | {r.rule_sign}/{r.pairs} | "
                      f"{math.degrees(r.tilt_min):+.2f} to {math.degrees(r.tilt_max):+.2f} |")
@@ -176,27 +210,31 @@ def share_text(k: int, n: int) -> str:
     return f"{k}/{n} ({100 * k / n:.0f}%; 95% Wilson interval {100 * lo:.0f}-{100 * hi:.0f}%)"
 
 
-def rule_population(df: pd.DataFrame) -> pd.DataFrame:
+def rule_population(df: pd.DataFrame, feedback: bool = True) -> pd.DataFrame:
     """The episodes the rule is about: finished (status ok), at constant speed, with load feedback.
 
     A k2 = 0 trot cannot split a pair whatever its tilt, and a ramp has no one gait, so neither
     belongs in the table; the columns ``status``, ``ramp`` and ``k2`` are used where present
-    (``classify_file`` and ``classify_sweep`` rows carry them)."""
+    (``classify_file`` and ``classify_sweep`` rows carry them). ``feedback=False`` selects the same
+    episodes without load feedback (k2 = 0) instead: the control of ``lag_tilt_gradient``."""
     keep = pd.Series(True, index=df.index)
     if "status" in df.columns:
         keep &= df.status == "ok"
     if "ramp" in df.columns:
         keep &= ~df.ramp.map(lambda v: v is True or str(v) == "True")
     if "k2" in df.columns:
-        keep &= pd.to_numeric(df.k2, errors="coerce") > 0
+        k2 = pd.to_numeric(df.k2, errors="coerce")
+        keep &= k2 > 0 if feedback else k2 == 0
+    elif not feedback:
+        keep &= False
     return df[keep]
 
 
-def _steady(df: pd.DataFrame) -> pd.DataFrame:
+def _steady(df: pd.DataFrame, feedback: bool = True) -> pd.DataFrame:
     need = {"steady", "tilt_pair1", "tilt_pair2", "gait"}
     if not need <= set(df.columns):
         return df.iloc[0:0]
-    d = rule_population(df)
+    d = rule_population(df, feedback)
     return d[d.steady.astype(bool)]
 
 

@@ -11,10 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitsim.analysis.events import falling_edges
+from gaitsim.analysis.events import falling_edges, swing_ends
 from gaitsim.analysis.gaits import PAIRS
-
-
 
 
 def tilt_state(pitch: float, threshold: float) -> str:
@@ -62,4 +60,31 @@ def stride_tilts(traces: dict, strides_: list, late: float, threshold: float) ->
             row[name] = (tilt_state(p, threshold), p, dl)
         a, b = row["pair1"], row["pair2"]
         out.append((a[0], b[0], a[1], b[1], a[2], b[2]))
+    return out
+
+
+def stance_differences(traces: dict, strides_: list) -> list[tuple[float, float]]:
+    """Per stride: (pair1, pair2) fore minus hind stance duration, as a fraction of the stride (nan without both).
+
+    Each leg's stance (the CPG's: flexor off) runs from its previous swing end (``events.swing_ends``) to the
+    swing onset the pair's lag takes. The load feedback acts on the stance: a more loaded leg's flexor is held
+    down longer (eq. 1), so the rule's mechanism predicts a longer fore stance (> 0) over a nose-down pair. The
+    lag is the touchdown offset minus this (lag = hind lift-off - fore lift-off = (hind touchdown - fore
+    touchdown) - (fore stance - hind stance)), so a pair can lag against its tilt while its loads still
+    lengthen the right leg's stance: the offset it landed with outweighs the feedback's difference."""
+    ends = swing_ends(traces)
+    out = []
+    for s in strides_:
+        row = []
+        for name, (fore, hind) in PAIRS.items():
+            on = s.pair_onsets(name)
+            d = np.nan
+            if on is not None:
+                stance = []
+                for leg, t_on in zip((fore, hind), on):
+                    before = ends[leg][ends[leg] < t_on]
+                    stance.append(t_on - before[-1] if len(before) else np.nan)
+                d = (stance[0] - stance[1]) / s.period
+            row.append(float(d))
+        out.append(tuple(row))
     return out
