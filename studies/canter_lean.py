@@ -6,6 +6,7 @@
     python studies/canter_lean.py figure OUT.png CSV... # in-phase pair's tilt and lag of the grids' canters
     python studies/canter_lean.py loads FOLDER...       # the canters' in-phase pair: pitch and load by window
     python studies/canter_lean.py unloading FOLDER...   # ... and over the window its feet unload in
+    python studies/canter_lean.py decompose FOLDER...   # ... that window's load rebuilt from the legs' commands
 
 cand7e (docs/reproduction.md, section 6, gap 2) has its R/L-canters at the paper's 2.2-2.45 m/s, but over the
 pair that stays in phase the body reads tilted down (about +0.015 rad against the 0.005 rad level band), so most
@@ -201,7 +202,7 @@ def unloading_window(folders: list[str]) -> None:
                   f"{np.corrcoef(r.load, r.rate)[0, 1]:+.2f}, r(lag, load) {np.corrcoef(r.lag, r.load)[0, 1]:+.2f}")
 
 
-def decompose(folders: list[str], settled: bool = False) -> None:
+def decompose(folders: list[str], settled: bool = True) -> None:
     """For each finished main job's steady unperturbed R/L-canters, over the window the in-phase pair's feet unload
     in: each foot's load rebuilt from its leg's commands, treating the foot as massless and at rest, load =
     F cos(a) - (tau / L) sin(a) (F the knee force along the leg, + extending; tau the hip torque, + forward; L the
@@ -211,10 +212,13 @@ def decompose(folders: list[str], settled: bool = False) -> None:
     import numpy as np
     import pandas as pd
     import yaml
+
+    from gaitsim.analysis.events import swing_ends, swing_onsets
     for out in map(Path, folders):
         rows = []
         for c, traces, attrs, fore, hind, w, lag, onsets, period in _unloading_strides(out):
             stance = yaml.safe_load(attrs["config"])["pd"]["stance"]   # both feet are in stance in the window
+            ends, starts = swing_ends(traces), swing_onsets(traces)
             t = traces["time"]
             # the samples of the window with both feet on the ground: a foot in the air has no load but its leg
             # still commands a force, and its lower leg's weight (2.5 N) no longer cancels in the difference
@@ -222,7 +226,8 @@ def decompose(folders: list[str], settled: bool = False) -> None:
             both[w] = True
             both &= (traces["legs/load"][:, fore] > 3.0) & (traces["legs/load"][:, hind] > 3.0)
             full = both.copy()
-            if settled:   # and 7 samples (14 ms) from either foot's landing or lift-off: no landing spike
+            if settled:   # and 7 samples (14 ms) from either foot's landing or lift-off: no landing spike (the window
+                # starts at the pair's peak combined load, often the later foot's landing spike)
                 for k in range(1, 8):
                     both &= np.roll(full, k) & np.roll(full, -k)
             if both.sum() < 3:
@@ -245,25 +250,29 @@ def decompose(folders: list[str], settled: bool = False) -> None:
                 row[f"length_{name}"] = np.mean(length[w])
                 row[f"angle_{name}"] = np.degrees(np.mean(a[w]))
             row["pitch"] = np.degrees(np.mean(traces["body/pitch"][w]))
-            # the pair's touchdowns: each foot's first sample on the ground and in stance after its previous
-            # swing onset; + fore first, in strides, as the lag
-            landed = []
+            # the pair's touchdowns, + fore first, in strides as the lag: the CPG's (each leg's swing end before the
+            # onset, refined: events.swing_ends) and the foot's (its first sample on the ground after that swing end)
+            cpg, foot = [], []
             for leg, onset in zip((fore, hind), onsets):
-                sw = traces["legs/swing"][:, leg].astype(bool)
-                prev = np.flatnonzero(sw[:onset] & ~np.r_[False, sw[:onset - 1]])
-                down = np.flatnonzero(~sw[prev[-1]:onset] & traces["legs/contact"][prev[-1]:onset, leg]) if len(prev) \
-                    else []
-                landed.append(t[prev[-1] + down[0]] if len(down) else np.nan)
-            row["touchdown_lag"] = (landed[1] - landed[0]) / period
-            row["stance_diff"] = (t[onsets[0]] - landed[0] - (t[onsets[1]] - landed[1])) / period   # fore - hind
+                before = ends[leg][ends[leg] < t[onset]]
+                cpg.append(before[-1] if len(before) else np.nan)
+                down = np.flatnonzero((t >= cpg[-1]) & (t <= t[onset]) & traces["legs/contact"][:, leg]) \
+                    if len(before) else []
+                foot.append(t[down[0]] if len(down) else np.nan)
+            lift = [starts[leg][np.argmin(abs(starts[leg] - t[onset]))] for leg, onset in zip((fore, hind), onsets)]
+            row["touchdown_lag"] = (cpg[1] - cpg[0]) / period
+            # fore - hind CPG stance, refined onsets and ends (lag = touchdown offset - stance difference)
+            row["stance_diff"] = (lift[0] - cpg[0] - (lift[1] - cpg[1])) / period
+            row["foot_touchdown_lag"] = (foot[1] - foot[0]) / period
             rows.append(row)
         r = pd.DataFrame(rows)
         print(f"{out}: {len(r)} strides; medians over the unloading window (fore - hind, N):")
         for k in ("load", "rebuilt", "knee_spring", "knee_damper", "hip_spring", "hip_damper"):
             print(f"  {k:12s} {r[k].median():+6.2f}  r(lag, {k}) {np.corrcoef(r.lag, r[k])[0, 1]:+.2f}")
-        print(f"  touchdown lag {r.touchdown_lag.median():+.3f} (r with the lift-off lag "
-              f"{np.corrcoef(r.lag, r.touchdown_lag)[0, 1]:+.2f}); stance fore - hind {r.stance_diff.median():+.3f} "
-              f"stride")
+        print(f"  touchdown offset (CPG swing ends) {r.touchdown_lag.median():+.4f} (r with the lift-off lag "
+              f"{np.corrcoef(r.lag, r.touchdown_lag)[0, 1]:+.2f}), feet {r.foot_touchdown_lag.median():+.4f}; CPG "
+              f"stance fore - hind {r.stance_diff.median():+.4f} stride, the rule's way (sign of the pitch) in "
+              f"{np.mean(np.sign(r.stance_diff) == np.sign(r.pitch)):.0%}")
         print(f"  lag {r.lag.median():+.3f}; pitch {r.pitch.median():+.2f} deg; leg length fore "
               f"{1000 * r.length_fore.median():.1f} mm, hind {1000 * r.length_hind.median():.1f} mm; leg angle "
               f"fore {r.angle_fore.median():+.1f} deg, hind {r.angle_hind.median():+.1f} deg")
