@@ -7,6 +7,7 @@
     python studies/canter_lean.py loads FOLDER...       # the canters' in-phase pair: pitch and load by window
     python studies/canter_lean.py unloading FOLDER...   # ... and over the window its feet unload in
     python studies/canter_lean.py decompose FOLDER...   # ... that window's load rebuilt from the legs' commands
+    python studies/canter_lean.py stances FOLDER...     # every steady gait's pairs: lag and stance by stride
 
 cand7e (docs/reproduction.md, section 6, gap 2) has its R/L-canters at the paper's 2.2-2.45 m/s, but over the
 pair that stays in phase the body reads tilted down (about +0.015 rad against the 0.005 rad level band), so most
@@ -278,6 +279,35 @@ def decompose(folders: list[str], settled: bool = True) -> None:
               f"fore {r.angle_fore.median():+.1f} deg, hind {r.angle_hind.median():+.1f} deg")
 
 
+def stances_by_stride(folders: list[str]) -> None:
+    """For each finished main job, stride by stride (the report's stride table, ``gaitsim.report.collect``): the
+    steady unperturbed k2 > 0 episodes' strides of their own gait, each pair by the role the gait's name gives it;
+    per gait and role the median pitch, lag, fore - hind CPG stance and touchdown offset (lag + stance difference),
+    and the shares going the rule's way by lag (sign opposite to the pitch) and by stance (the pitch's sign)."""
+    import numpy as np
+
+    from gaitsim.analysis.gaits import GAIT_TABLE
+    from gaitsim.analysis.table import ROLE
+    from gaitsim.report import collect
+    named = {g: cell for cell, g in GAIT_TABLE.items()}
+    for out in map(Path, folders):
+        episodes, _, st = collect(out)
+        plain = episodes[(episodes.push.fillna(0) == 0) & (episodes.pitch_damping.fillna(0) == 0)].file   # no probes
+        st = st[(st.k2 > 0) & st.episode_steady & (st.gait == st.episode_gait) & st.gait.isin(named)
+                & st.file.isin(set(plain))]
+        print(f"{out}: {len(st)} strides")
+        for g, rows in st.groupby("gait"):
+            for k in (1, 2):
+                pitch, lag, sd = (rows[f"pitch_pair{k}"].to_numpy(), rows[f"lag{k}"].to_numpy(),
+                                  rows[f"stance_diff_pair{k}"].to_numpy())
+                ok = np.isfinite(pitch) & np.isfinite(lag) & np.isfinite(sd)
+                pitch, lag, sd = pitch[ok], lag[ok], sd[ok]
+                print(f"  {g:10s} {ROLE[named[g][k - 1]]:10s} {len(lag):5d} pair-strides: pitch "
+                      f"{np.degrees(np.median(pitch)):+.2f} deg, lag {np.median(lag):+.3f}, stance fore - hind "
+                      f"{np.median(sd):+.4f}, touchdown offset {np.median(lag + sd):+.3f}; the rule's way by lag "
+                      f"{np.mean(np.sign(lag) == -np.sign(pitch)):.0%}, by stance {np.mean(np.sign(sd) == np.sign(pitch)):.0%}")
+
+
 def figure(png: str, csvs: list[str]) -> None:
     """The canters of the grids' CSVs: the in-phase pair's tilt against the mean pitch, and its lag against its tilt."""
     import matplotlib
@@ -314,6 +344,8 @@ if __name__ == "__main__":
         sys.exit(ramp_canter_cells(sys.argv[2:]))
     if sys.argv[1:2] == ["unloading"]:
         sys.exit(unloading_window(sys.argv[2:]))
+    if sys.argv[1:2] == ["stances"]:
+        sys.exit(stances_by_stride(sys.argv[2:]))
     if sys.argv[1:2] == ["decompose"]:
         sys.exit(decompose(sys.argv[2:]))
     if sys.argv[1:2] == ["loads"]:

@@ -121,20 +121,24 @@ def lag_tilt_gradient_markdown(df: pd.DataFrame) -> str:
         control = lag_tilt_gradient(df, "stance", feedback=False)
         control = control[(control.gait == "trot") & (control.pair == "in phase")]
         for r in control.itertuples():
-            slope = f"{r.slope * math.pi / 180:+.5f}" if np.isfinite(r.slope) else "-"
-            corr = f"{r.r:+.2f}" if np.isfinite(r.r) else "-"
+            slope, corr = _slope_and_r(r, 5)
             out += (f"\nControl without load feedback (k2 = 0, steady trots): fore - hind stance per degree of tilt "
                     f"{slope} stride/deg (r {corr}), the rule's way {r.rule_sign}/{r.pairs} pairs, tilts "
                     f"{math.degrees(r.tilt_min):+.2f} to {math.degrees(r.tilt_max):+.2f} deg.\n")
     return out
 
 
+def _slope_and_r(r, digits: int) -> tuple[str, str]:
+    """A gradient row's slope (stride per degree) and r as text, '-' where not measured."""
+    return (f"{r.slope * math.pi / 180:+.{digits}f}" if np.isfinite(r.slope) else "-",
+            f"{r.r:+.2f}" if np.isfinite(r.r) else "-")
+
+
 def _gradient_rows(g: pd.DataFrame, what: str, digits: int) -> str:
     lines = [f"| gait | pair (as named) | pairs | {what} per degree of tilt [stride/deg] | Pearson r | "
              f"{what} the rule's way | tilt range [deg] |", "|---|---|---|---|---|---|---|"]
     for r in g.itertuples():
-        slope = f"{r.slope * math.pi / 180:+.{digits}f}" if np.isfinite(r.slope) else "-"
-        corr = f"{r.r:+.2f}" if np.isfinite(r.r) else "-"
+        slope, corr = _slope_and_r(r, digits)
         lines.append(f"| {r.gait} | {r.pair} | {r.pairs} | {slope} | {corr} | {r.rule_sign}/{r.pairs} | "
                      f"{math.degrees(r.tilt_min):+.2f} to {math.degrees(r.tilt_max):+.2f} |")
     return "\n".join(lines) + "\n"
