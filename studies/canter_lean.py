@@ -215,6 +215,7 @@ def decompose(folders: list[str], settled: bool = True) -> None:
     import yaml
 
     from gaitsim.analysis.events import swing_ends, swing_onsets
+    from gaitsim.analysis.kinematics import foot_positions, skeleton_of
     for out in map(Path, folders):
         rows = []
         for c, traces, attrs, fore, hind, w, lag, onsets, period in _unloading_strides(out):
@@ -251,6 +252,20 @@ def decompose(folders: list[str], settled: bool = True) -> None:
                 row[f"length_{name}"] = np.mean(length[w])
                 row[f"angle_{name}"] = np.degrees(np.mean(a[w]))
             row["pitch"] = np.degrees(np.mean(traces["body/pitch"][w]))
+            # the two feet's ground forces about the torso's centre of mass, + nose-up (only this pair is loaded in
+            # the window): the vertical loads at the feet's lever arms, and the horizontal forces (rebuilt as the
+            # loads were, + forward) at the torso's height above the ground; against the pitch acceleration
+            feet = foot_positions(traces, skeleton_of(attrs))
+            pitch_acc = np.gradient(np.gradient(traces["body/pitch"], t), t)
+            row.update(moment_vertical=0.0, moment_horizontal=0.0, pitch_acc=np.degrees(np.mean(pitch_acc[w])))
+            for leg, name in ((fore, "fore"), (hind, "hind")):
+                length, a = traces["legs/length"][:, leg], traces["legs/hip_angle"][:, leg] - traces["body/pitch"]
+                fx = -(traces["legs/knee_force"][:, leg] * np.sin(a) + traces["legs/hip_torque"][:, leg] / length
+                       * np.cos(a))
+                row[f"fx_{name}"] = np.mean(fx[w])
+                arm = feet[:, leg, 0] - traces["body/x"]
+                row["moment_vertical"] += np.mean((arm * traces["legs/load"][:, leg])[w])
+                row["moment_horizontal"] += np.mean((traces["body/z"] * fx)[w])
             # the pair's touchdowns, + fore first, in strides as the lag: the CPG's (each leg's swing end before the
             # onset, refined: events.swing_ends) and the foot's (its first sample on the ground after that swing end)
             cpg, foot = [], []
@@ -274,6 +289,9 @@ def decompose(folders: list[str], settled: bool = True) -> None:
               f"{np.corrcoef(r.lag, r.touchdown_lag)[0, 1]:+.2f}), feet {r.foot_touchdown_lag.median():+.4f}; CPG "
               f"stance fore - hind {r.stance_diff.median():+.4f} stride, the rule's way (sign of the pitch) in "
               f"{np.mean(np.sign(r.stance_diff) == np.sign(r.pitch)):.0%}")
+        print(f"  ground forces about the torso's centre of mass (+ nose-up): vertical {r.moment_vertical.median():+.2f} "
+              f"N m, horizontal {r.moment_horizontal.median():+.2f} N m (forward force fore {r.fx_fore.median():+.2f} N, "
+              f"hind {r.fx_hind.median():+.2f} N); pitch acceleration {r.pitch_acc.median():+.0f} deg/s^2 (+ nose-down)")
         print(f"  lag {r.lag.median():+.3f}; pitch {r.pitch.median():+.2f} deg; leg length fore "
               f"{1000 * r.length_fore.median():.1f} mm, hind {1000 * r.length_hind.median():.1f} mm; leg angle "
               f"fore {r.angle_fore.median():+.1f} deg, hind {r.angle_hind.median():+.1f} deg")
