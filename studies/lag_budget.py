@@ -1,0 +1,100 @@
+"""Study (session 19): where a pair's lag is built, in the stance (the load feedback) or in the swing (the network).
+
+    python studies/lag_budget.py FOLDER...   # finished sweeps (e.g. results/paper): the k2 > 0 episodes' budgets
+
+Stride by stride, for each diagonal pair (fore f, hind h): lift-offs L (the CPG's swing onsets), swing ends D
+(events.swing_ends), so that the lag's change from one stride to the next splits exactly into two terms,
+
+    lag(n+1) - lag(n) = [swing_h(n) - swing_f(n)] - [stance_f(n+1) - stance_h(n+1)]     (seconds)
+
+the swing term (both feet in the air: the network and the hip feedback; no load) and the stance term (minus the
+fore - hind stance difference of tilt.stance_differences: what the load feedback lengthens). Summed from the first
+stride to the gait's steady state, the two terms say where the split was made. The paper's mechanism says the
+split is made in the stance: the more loaded leg's stance is extended, so the stance term should build the lag.
+
+In a steady gait the two terms cancel stride by stride; the one that pushes the split outward holds it, the other
+restores. (The episodes' first strides start from a random CPG state, with lags of any size, so their formation is
+read on the ramps instead, where splits grow out of a trot.)
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
+    """Per stride n and pair: lag(n) and the two terms of lag(n+1) - lag(n), in strides of stride n's period."""
+    import numpy as np
+
+    from gaitsim.analysis.events import swing_ends, swing_onsets
+    from gaitsim.analysis.gaits import PAIRS, strides
+    st = strides(swing_onsets(traces), 0.05, t_from=t_from)
+    ends = swing_ends(traces)
+    out = []
+    for s0, s1 in zip(st[:-1], st[1:]):
+        for name, (fore, hind) in PAIRS.items():
+            a, b = s0.pair_onsets(name), s1.pair_onsets(name)
+            if a is None or b is None:
+                continue
+            d = []
+            for leg, lift, nxt in ((fore, a[0], b[0]), (hind, a[1], b[1])):
+                after = ends[leg][(ends[leg] > lift) & (ends[leg] < nxt)]
+                d.append(after[0] if len(after) == 1 else np.nan)
+            swing = (d[1] - a[1]) - (d[0] - a[0])                 # hind - fore swing
+            stance = (b[0] - d[0]) - (b[1] - d[1])                # fore - hind stance (next stride)
+            out.append(dict(time=s0.start, pair=name, lag=s0.lag(name), next_lag=s1.lag(name),
+                            swing=swing / s0.period, stance=-stance / s0.period,
+                            check=((b[1] - b[0]) - (a[1] - a[0]) - swing + stance) / s0.period))
+    return out
+
+
+def budgets(folders: list[str]) -> None:
+    """Steady split pairs: the two terms per stride after the warm-up, signed toward the pair's lag (+ pushes the
+    split outward). Ramps: over the strides in which a pair's split grows out of near in phase (|lag| < 0.05 and
+    growing), each term's share of the growth, signed the same way."""
+    import numpy as np
+    import pandas as pd
+
+    from gaitsim.analysis.gaits import GAIT_TABLE
+    from gaitsim.analysis.table import ROLE
+    from gaitsim.record import read_episode
+    named = {g: cell for cell, g in GAIT_TABLE.items()}
+    for out in map(Path, folders):
+        d = pd.read_csv(out / "summary.csv")
+        d = d[(d.k2 > 0) & (d.status == "ok") & (d.push.fillna(0) == 0) & (d.pitch_damping.fillna(0) == 0)]
+        steady, growth = [], []
+        for c in d.itertuples():
+            if not c.ramp and not (c.steady and c.gait in named):
+                continue
+            traces, _ = read_episode(out / c.file)
+            b = pd.DataFrame(pair_budget(traces)).dropna()
+            if b.empty:
+                continue
+            assert np.max(abs(b.check)) < 1e-9   # the two terms add up to the lag's change exactly
+            if c.ramp:
+                grow = b[(abs(b.lag) < 0.05) & (abs(b.next_lag) > abs(b.lag))]
+                sign = np.sign(grow.next_lag)
+                growth.append(dict(ramp=f"{c.ramp_kind} {c.ramp_accel:+g}", seed=c.seed,
+                                   stance=float((sign * grow.stance).sum()), swing=float((sign * grow.swing).sum())))
+                continue
+            for k, pair in ((0, "pair1"), (1, "pair2")):
+                if named[c.gait][k] == "level":
+                    continue   # an in-phase pair has no split to hold
+                p = b[(b.pair == pair) & (b.time >= 5.0)]
+                sign = np.sign(getattr(c, f"lag{k + 1}"))
+                steady.append(dict(gait=c.gait, role=ROLE[named[c.gait][k]], stance=sign * p.stance.median(),
+                                   swing=sign * p.swing.median()))
+        r = pd.DataFrame(steady)
+        print(f"{out}: split pairs of steady k2 > 0 episodes after the warm-up, per stride, + pushing the split "
+              "outward (episode medians, then their median):")
+        for (g, role), q in r.groupby(["gait", "role"]):
+            print(f"  {g:10s} {role:10s} {len(q):3d} pairs: stance {q.stance.median():+.4f}, swing "
+                  f"{q.swing.median():+.4f}; the stance term outward in {int((q.stance > 0).sum())} of {len(q)}")
+        if growth:
+            gr = pd.DataFrame(growth)
+            print("  ramps, strides where a split grows out of |lag| < 0.05 (sums, toward the new sign):")
+            for q in gr.itertuples():
+                print(f"    {q.ramp} seed {q.seed}: stance {q.stance:+.3f}, swing {q.swing:+.3f}")
+
+
+if __name__ == "__main__":
+    sys.exit(budgets(sys.argv[1:]))
