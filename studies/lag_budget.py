@@ -1,6 +1,7 @@
 """Study (session 19): where a pair's lag is built, in the stance (the load feedback) or in the swing (the network).
 
-    python studies/lag_budget.py FOLDER...   # finished sweeps (e.g. results/paper): the k2 > 0 episodes' budgets
+    python studies/lag_budget.py FOLDER...          # finished sweeps (e.g. results/paper): the k2 > 0 episodes' budgets
+    python studies/lag_budget.py --lean FOLDER...   # the same for their lean probes (perturbation.push)
 
 Stride by stride, for each diagonal pair (fore f, hind h): lift-offs L (the CPG's swing onsets), swing ends D
 (events.swing_ends), so that the lag's change from one stride to the next splits exactly into two terms,
@@ -47,7 +48,7 @@ def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
     return out
 
 
-def budgets(folders: list[str]) -> None:
+def budgets(folders: list[str], lean: bool = False) -> None:
     """Steady split pairs: the two terms per stride after the warm-up, signed toward the pair's lag (+ pushes the
     split outward). Ramps: over the strides in which a pair's split grows out of near in phase (|lag| < 0.05 and
     growing), each term's share of the growth, signed the same way."""
@@ -60,7 +61,8 @@ def budgets(folders: list[str]) -> None:
     named = {g: cell for cell, g in GAIT_TABLE.items()}
     for out in map(Path, folders):
         d = pd.read_csv(out / "summary.csv")
-        d = d[(d.k2 > 0) & (d.status == "ok") & (d.push.fillna(0) == 0) & (d.pitch_damping.fillna(0) == 0)]
+        pushed = d.push.fillna(0) != 0
+        d = d[(d.k2 > 0) & (d.status == "ok") & (pushed if lean else ~pushed) & (d.pitch_damping.fillna(0) == 0)]
         steady, growth = [], []
         for c in d.itertuples():
             if not c.ramp and not (c.steady and c.gait in named):
@@ -81,11 +83,12 @@ def budgets(folders: list[str]) -> None:
                     continue   # an in-phase pair has no split to hold
                 p = b[(b.pair == pair) & (b.time >= 5.0)]
                 sign = np.sign(getattr(c, f"lag{k + 1}"))
-                steady.append(dict(gait=c.gait, role=ROLE[named[c.gait][k]], stance=sign * p.stance.median(),
+                steady.append(dict(gait=f"{c.gait} (push {c.push:+g} N)" if lean else c.gait,
+                                   role=ROLE[named[c.gait][k]], stance=sign * p.stance.median(),
                                    swing=sign * p.swing.median()))
         r = pd.DataFrame(steady)
-        print(f"{out}: split pairs of steady k2 > 0 episodes after the warm-up, per stride, + pushing the split "
-              "outward (episode medians, then their median):")
+        print(f"{out}: split pairs of steady k2 > 0 {'lean probes' if lean else 'episodes'} after the warm-up, per "
+              "stride, + pushing the split outward (episode medians, then their median):")
         for (g, role), q in r.groupby(["gait", "role"]):
             print(f"  {g:10s} {role:10s} {len(q):3d} pairs: stance {q.stance.median():+.4f}, swing "
                   f"{q.swing.median():+.4f}; the stance term outward in {int((q.stance > 0).sum())} of {len(q)}")
@@ -97,4 +100,5 @@ def budgets(folders: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    sys.exit(budgets(sys.argv[1:]))
+    lean = "--lean" in sys.argv   # the lean probes (perturbation.push) instead of the unperturbed episodes
+    sys.exit(budgets([a for a in sys.argv[1:] if a != "--lean"], lean))
