@@ -73,10 +73,19 @@ def budgets(folders: list[str], lean: bool = False) -> None:
                 continue
             assert np.max(abs(b.check)) < 1e-9   # the two terms add up to the lag's change exactly
             if c.ramp:
-                grow = b[(abs(b.lag) < 0.05) & (abs(b.next_lag) > abs(b.lag))]
-                sign = np.sign(grow.next_lag)
-                growth.append(dict(ramp=f"{c.ramp_kind} {c.ramp_accel:+g}", seed=c.seed,
-                                   stance=float((sign * grow.stance).sum()), swing=float((sign * grow.swing).sum())))
+                row = dict(ramp=f"{c.ramp_kind} {c.ramp_accel:g} m/s^2", seed=c.seed, stance=0.0, swing=0.0,
+                           split_stance=0.0, split_swing=0.0)
+                for _, q in b.groupby("pair"):
+                    lag, nxt = q.lag.to_numpy(), q.next_lag.to_numpy()
+                    for i in np.flatnonzero((abs(lag) < 0.05) & (abs(nxt) > abs(lag))):
+                        sign = np.sign(nxt[i])
+                        terms = sign * q.stance.iloc[i], sign * q.swing.iloc[i]
+                        row["stance"] += terms[0]
+                        row["swing"] += terms[1]
+                        if np.any(sign * nxt[i:i + 4] > 0.05):   # growth that reaches a split within 3 strides
+                            row["split_stance"] += terms[0]
+                            row["split_swing"] += terms[1]
+                growth.append(row)
                 continue
             for k, pair in ((0, "pair1"), (1, "pair2")):
                 if named[c.gait][k] == "level":
@@ -94,9 +103,12 @@ def budgets(folders: list[str], lean: bool = False) -> None:
                   f"{q.swing.median():+.4f}; the stance term outward in {int((q.stance > 0).sum())} of {len(q)}")
         if growth:
             gr = pd.DataFrame(growth)
-            print("  ramps, strides where a split grows out of |lag| < 0.05 (sums, toward the new sign):")
+            print("  ramps, strides where a split grows out of |lag| < 0.05 (sums, toward the new sign; then only the "
+                  "growth that reaches |lag| > 0.05 within 3 strides):")
             for q in gr.itertuples():
-                print(f"    {q.ramp} seed {q.seed}: stance {q.stance:+.3f}, swing {q.swing:+.3f}")
+                print(f"    {q.ramp} seed {q.seed}: stance {q.stance:+.3f}, swing {q.swing:+.3f} (stance "
+                      f"{q.stance / (q.stance + q.swing):.0%}); to a split: stance {q.split_stance:+.3f}, swing "
+                      f"{q.split_swing:+.3f} ({q.split_stance / (q.split_stance + q.split_swing):.0%})")
 
 
 if __name__ == "__main__":
