@@ -2,6 +2,7 @@
 
     python studies/lag_budget.py FOLDER...          # finished sweeps (e.g. results/paper): the k2 > 0 episodes' budgets
     python studies/lag_budget.py --lean FOLDER...   # the same for their lean probes (perturbation.push)
+    python studies/lag_budget.py FOLDER --figure docs/figures/lag_budget.png   # and its figure
 
 Stride by stride, for each diagonal pair (fore f, hind h): lift-offs L (the CPG's swing onsets), swing ends D
 (events.swing_ends), so that the lag's change from one stride to the next splits exactly into two terms,
@@ -48,7 +49,7 @@ def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
     return out
 
 
-def budgets(folders: list[str], lean: bool = False) -> None:
+def budgets(folders: list[str], lean: bool = False, png: str | None = None) -> None:
     """Steady split pairs: the two terms per stride after the warm-up, signed toward the pair's lag (+ pushes the
     split outward). Ramps: over the strides in which a pair's split grows out of near in phase (|lag| < 0.05 and
     growing), each term's share of the growth, signed the same way."""
@@ -101,6 +102,8 @@ def budgets(folders: list[str], lean: bool = False) -> None:
         for (g, role), q in r.groupby(["gait", "role"]):
             print(f"  {g:10s} {role:10s} {len(q):3d} pairs: stance {q.stance.median():+.4f}, swing "
                   f"{q.swing.median():+.4f}; the stance term outward in {int((q.stance > 0).sum())} of {len(q)}")
+        if png:
+            _figure(r, pd.DataFrame(growth), png, f"{out}" + (", lean probes" if lean else ""))
         if growth:
             gr = pd.DataFrame(growth)
             print("  ramps, strides where a split grows out of |lag| < 0.05 (sums, toward the new sign; then only the "
@@ -111,6 +114,40 @@ def budgets(folders: list[str], lean: bool = False) -> None:
                       f"{q.split_swing:+.3f} ({q.split_stance / (q.split_stance + q.split_swing):.0%})")
 
 
+def _figure(steady, growth, png: str, title: str) -> None:
+    """Bars: per gait and split pair the steady stance and swing terms (+ outward); the ramps' growth by term."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    med = steady.groupby(["gait", "role"])[["stance", "swing"]].median().reset_index()
+    labels = [f"{g}\n{r}" for g, r in zip(med.gait, med.role)]
+    x = np.arange(len(med))
+    fig, axes = plt.subplots(1, 2 if len(growth) else 1, figsize=(12, 4), constrained_layout=True,
+                             gridspec_kw={"width_ratios": [3, 1]} if len(growth) else None, squeeze=False)
+    a = axes[0, 0]
+    a.bar(x - 0.2, med.stance, 0.4, label="stance term (load feedback)", color="tab:blue")
+    a.bar(x + 0.2, med.swing, 0.4, label="swing term (network, hip loop)", color="tab:orange")
+    a.axhline(0, color="k", lw=0.6)
+    a.set_xticks(x, labels, fontsize=7)
+    a.set(ylabel="per stride [stride] (+ pushes the split outward)",
+          title="steady split pairs: which term holds the split")
+    a.legend(fontsize=8)
+    if len(growth):
+        b = axes[0, 1]
+        share = growth.stance / (growth.stance + growth.swing)
+        b.bar(np.arange(len(growth)), 100 * share, color="tab:blue")
+        b.set_xticks(np.arange(len(growth)), [f"{r.ramp.split()[0][0].upper()}{r.ramp.split()[1]}\ns{r.seed}"
+                                              for r in growth.itertuples()], fontsize=7)
+        b.set(ylabel="% of the growth by the stance term", ylim=(0, 100), xlabel="A/D: accel/decel [m/s^2], seed",
+              title="ramps: splits growing\nout of |lag| < 0.05")
+    fig.suptitle(f"Where the lag is made (studies/lag_budget.py, {title})", fontsize=9)
+    fig.savefig(png, dpi=120)
+
+
 if __name__ == "__main__":
-    lean = "--lean" in sys.argv   # the lean probes (perturbation.push) instead of the unperturbed episodes
-    sys.exit(budgets([a for a in sys.argv[1:] if a != "--lean"], lean))
+    args = sys.argv[1:]
+    lean = "--lean" in args   # the lean probes (perturbation.push) instead of the unperturbed episodes
+    png = args[args.index("--figure") + 1] if "--figure" in args else None
+    folders = [a for i, a in enumerate(args) if a not in ("--lean", "--figure") and (i == 0 or args[i - 1] != "--figure")]
+    sys.exit(budgets(folders, lean, png))
