@@ -217,10 +217,14 @@ def decompose(folders: list[str], settled: bool = True) -> None:
     from gaitsim.analysis.events import swing_ends, swing_onsets
     from gaitsim.analysis.kinematics import foot_positions, skeleton_of
     for out in map(Path, folders):
-        rows = []
+        rows, episode = [], None
         for c, traces, attrs, fore, hind, w, lag, onsets, period in _unloading_strides(out):
-            stance = yaml.safe_load(attrs["config"])["pd"]["stance"]   # both feet are in stance in the window
-            ends, starts = swing_ends(traces), swing_onsets(traces)
+            if traces is not episode:   # once per episode, not per stride: what every stride of it reads
+                episode = traces
+                stance = yaml.safe_load(attrs["config"])["pd"]["stance"]   # both feet are in stance in the window
+                ends, starts = swing_ends(traces), swing_onsets(traces)
+                feet = foot_positions(traces, skeleton_of(attrs))
+                pitch_acc = np.gradient(np.gradient(traces["body/pitch"], traces["time"]), traces["time"])
             t = traces["time"]
             # the samples of the window with both feet on the ground: a foot in the air has no load but its leg
             # still commands a force, and its lower leg's weight (2.5 N) no longer cancels in the difference
@@ -255,8 +259,6 @@ def decompose(folders: list[str], settled: bool = True) -> None:
             # the two feet's ground forces about the torso's centre of mass, + nose-up (only this pair is loaded in
             # the window): the vertical loads at the feet's lever arms, and the horizontal forces (rebuilt as the
             # loads were, + forward) at the torso's height above the ground; against the pitch acceleration
-            feet = foot_positions(traces, skeleton_of(attrs))
-            pitch_acc = np.gradient(np.gradient(traces["body/pitch"], t), t)
             row.update(moment_vertical=0.0, moment_horizontal=0.0, pitch_acc=np.degrees(np.mean(pitch_acc[w])))
             for leg, name in ((fore, "fore"), (hind, "hind")):
                 length, a = traces["legs/length"][:, leg], traces["legs/hip_angle"][:, leg] - traces["body/pitch"]
