@@ -23,8 +23,11 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+
 def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
-    """Per stride n and pair: lag(n) and the two terms of lag(n+1) - lag(n), in strides of stride n's period."""
+    """Per stride n and pair: lag(n), lag(n+1) and the two terms of their difference, in strides of stride n's
+    period: ``swing`` (hind - fore swing of stride n) and ``stance`` (minus the fore - hind stance before stride n+1's
+    onsets); ``check`` is the identity's residual (zero but for rounding)."""
     import numpy as np
 
     from gaitsim.analysis.events import swing_ends, swing_onsets
