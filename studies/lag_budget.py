@@ -3,6 +3,7 @@
     python studies/lag_budget.py FOLDER...          # finished sweeps (e.g. results/paper): the k2 > 0 episodes' budgets
     python studies/lag_budget.py --lean FOLDER...   # the same for their lean probes (perturbation.push)
     python studies/lag_budget.py FOLDER --figure docs/figures/lag_budget.png   # and its figure
+    python studies/lag_budget.py FOLDER --by cpg.b  # read apart by a swept key (a manifest column)
 
 Stride by stride, for each diagonal pair (fore f, hind h): lift-offs L (the CPG's swing onsets), swing ends D
 (events.swing_ends), so that the lag's change from one stride to the next splits exactly into two terms,
@@ -52,10 +53,11 @@ def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
     return out
 
 
-def budgets(folders: list[str], lean: bool = False, png: str | None = None) -> None:
+def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: list[str] = ()) -> None:
     """Steady split pairs: the two terms per stride after the warm-up, signed toward the pair's lag (+ pushes the
     split outward). Ramps: over the strides in which a pair's split grows out of near in phase (|lag| < 0.05 and
-    growing), each term's share of the growth, signed the same way."""
+    growing), each term's share of the growth, signed the same way. ``by``: swept keys (manifest columns, e.g.
+    ``cpg.b``) to read the steady pairs apart by."""
     import numpy as np
     import pandas as pd
 
@@ -65,6 +67,8 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None) -> N
     named = {g: cell for cell, g in GAIT_TABLE.items()}
     for out in map(Path, folders):
         d = pd.read_csv(out / "summary.csv")
+        if by:
+            d = d.merge(pd.read_csv(out / "manifest.csv")[["file", *by]], on="file")
         pushed = d.push.fillna(0) != 0
         d = d[(d.k2 > 0) & (d.status == "ok") & (pushed if lean else ~pushed) & (d.pitch_damping.fillna(0) == 0)]
         steady, growth = [], []
@@ -96,7 +100,8 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None) -> N
                     continue   # an in-phase pair has no split to hold
                 p = b[(b.pair == pair) & (b.time >= 5.0)]
                 sign = np.sign(getattr(c, f"lag{k + 1}"))
-                steady.append(dict(gait=f"{c.gait} (push {c.push:+g} N)" if lean else c.gait,
+                label = c.gait + "".join(f" {k}={d.loc[d.file == c.file, k].iloc[0]:g}" for k in by)
+                steady.append(dict(gait=f"{label} (push {c.push:+g} N)" if lean else label,
                                    role=ROLE[named[c.gait][k]], stance=sign * p.stance.median(),
                                    swing=sign * p.swing.median()))
         r = pd.DataFrame(steady)
@@ -152,5 +157,7 @@ if __name__ == "__main__":
     args = sys.argv[1:]
     lean = "--lean" in args   # the lean probes (perturbation.push) instead of the unperturbed episodes
     png = args[args.index("--figure") + 1] if "--figure" in args else None
-    folders = [a for i, a in enumerate(args) if a not in ("--lean", "--figure") and (i == 0 or args[i - 1] != "--figure")]
-    sys.exit(budgets(folders, lean, png))
+    by = [args[i + 1] for i, a in enumerate(args) if a == "--by"]   # swept keys to read the pairs apart by
+    folders = [a for i, a in enumerate(args)
+               if a not in ("--lean", "--figure", "--by") and (i == 0 or args[i - 1] not in ("--figure", "--by"))]
+    sys.exit(budgets(folders, lean, png, by))
