@@ -203,29 +203,54 @@ def unloading_window(folders: list[str]) -> None:
                   f"{np.corrcoef(r.load, r.rate)[0, 1]:+.2f}, r(lag, load) {np.corrcoef(r.lag, r.load)[0, 1]:+.2f}")
 
 
+PARTS = ("knee_spring", "knee_damper", "hip_spring", "hip_damper")   # the rebuilt load's parts, N
+
+
+def _leg_forces(traces: dict, attrs: dict, stance: dict) -> list[dict]:
+    """Per leg, whole-episode arrays: its foot's vertical load rebuilt from the leg's commands (foot massless and at
+    rest: F cos(a) - (tau / L) sin(a)) in the knee's and the hip's spring and damper parts (``PARTS``; the dampers
+    from the stance PD's kd and the recorded rates), the horizontal ground force rebuilt the same way (+ forward),
+    the leg's angle from the vertical (rad, + foot forward) and the foot's lever arm ahead of the torso (m)."""
+    import numpy as np
+
+    from gaitsim.analysis.kinematics import foot_positions, skeleton_of
+    t, pitch = traces["time"], traces["body/pitch"]
+    feet = foot_positions(traces, skeleton_of(attrs))
+    out = []
+    for leg in range(4):
+        length, hip = traces["legs/length"][:, leg], traces["legs/hip_angle"][:, leg]
+        f, tau = traces["legs/knee_force"][:, leg], traces["legs/hip_torque"][:, leg]
+        a = hip - pitch
+        knee_d = -stance["length_kd"] * np.gradient(length, t)
+        hip_d = -stance["hip_kd"] * np.gradient(hip, t)
+        out.append(dict(knee_spring=(f - knee_d) * np.cos(a), knee_damper=knee_d * np.cos(a),
+                        hip_spring=-(tau - hip_d) / length * np.sin(a), hip_damper=-hip_d / length * np.sin(a),
+                        fx=-(f * np.sin(a) + tau / length * np.cos(a)), angle=a,
+                        arm=feet[:, leg, 0] - traces["body/x"]))
+    return out
+
+
 def decompose(folders: list[str], settled: bool = True) -> None:
     """For each finished main job's steady unperturbed R/L-canters, over the window the in-phase pair's feet unload
-    in: each foot's load rebuilt from its leg's commands, treating the foot as massless and at rest, load =
-    F cos(a) - (tau / L) sin(a) (F the knee force along the leg, + extending; tau the hip torque, + forward; L the
-    leg length; a the leg's angle from the vertical, + foot forward, = hip angle - pitch), and the fore - hind
-    difference split into the knee's spring and damper parts and the hip's spring and damper parts, with the pair's
-    leg lengths and angles: which part makes the pair hind-loaded late while the body is tilted nose-down?"""
+    in: each foot's load rebuilt from its leg's commands (``_leg_forces``; F the knee force along the leg, + extending,
+    tau the hip torque, + forward, L the leg length, a the leg's angle from the vertical = hip angle - pitch), the
+    fore - hind difference split into the knee's and the hip's spring and damper parts, with the pair's leg lengths
+    and angles, touchdown offsets, stance difference and ground-force moments: which part makes the pair hind-loaded
+    late while the body is tilted nose-down?"""
     import numpy as np
     import pandas as pd
     import yaml
 
     from gaitsim.analysis.events import swing_ends, swing_onsets
-    from gaitsim.analysis.kinematics import foot_positions, skeleton_of
     for out in map(Path, folders):
         rows, episode = [], None
         for c, traces, attrs, fore, hind, w, lag, onsets, period in _unloading_strides(out):
             if traces is not episode:   # once per episode, not per stride: what every stride of it reads
-                episode = traces
+                episode, t = traces, traces["time"]
                 stance = yaml.safe_load(attrs["config"])["pd"]["stance"]   # both feet are in stance in the window
                 ends, starts = swing_ends(traces), swing_onsets(traces)
-                feet = foot_positions(traces, skeleton_of(attrs))
-                pitch_acc = np.gradient(np.gradient(traces["body/pitch"], traces["time"]), traces["time"])
-            t = traces["time"]
+                pitch_acc = np.gradient(np.gradient(traces["body/pitch"], t), t)
+                legs = _leg_forces(traces, attrs, stance)
             # the samples of the window with both feet on the ground: a foot in the air has no load but its leg
             # still commands a force, and its lower leg's weight (2.5 N) no longer cancels in the difference
             both = np.zeros(len(t), bool)
@@ -239,35 +264,23 @@ def decompose(folders: list[str], settled: bool = True) -> None:
             if both.sum() < 3:
                 continue
             w = both
-            row = dict(lag=lag, load=0.0, rebuilt=0.0, samples=int(both.sum()))
-            for leg, sign in ((fore, 1), (hind, -1)):
-                length, hip = traces["legs/length"][:, leg], traces["legs/hip_angle"][:, leg]
-                a = hip - traces["body/pitch"]
-                knee_d = -stance["length_kd"] * np.gradient(length, t)
-                hip_d = -stance["hip_kd"] * np.gradient(hip, t)
-                f, tau = traces["legs/knee_force"][:, leg], traces["legs/hip_torque"][:, leg]
-                parts = dict(knee_spring=(f - knee_d) * np.cos(a), knee_damper=knee_d * np.cos(a),
-                             hip_spring=-(tau - hip_d) / length * np.sin(a), hip_damper=-hip_d / length * np.sin(a))
-                for k, v in parts.items():
-                    row[k] = row.get(k, 0.0) + sign * np.mean(v[w])
-                row["rebuilt"] += sign * np.mean(sum(parts.values())[w])
+            row = dict(lag=lag, load=0.0, rebuilt=0.0, samples=int(both.sum()), pitch=np.degrees(np.mean(
+                traces["body/pitch"][w])), pitch_acc=np.degrees(np.mean(pitch_acc[w])), moment_vertical=0.0,
+                moment_horizontal=0.0)
+            # per leg the vertical load rebuilt part by part, and the two feet's ground forces about the torso's
+            # centre of mass, + nose-up (only this pair is loaded in the window): the vertical loads at the feet's
+            # lever arms, the horizontal forces (rebuilt as the loads were, + forward) at the torso's height
+            for leg, sign, name in ((fore, 1, "fore"), (hind, -1, "hind")):
+                g = legs[leg]
+                for k in PARTS:
+                    row[k] = row.get(k, 0.0) + sign * np.mean(g[k][w])
+                row["rebuilt"] += sign * np.mean(sum(g[k] for k in PARTS)[w])
                 row["load"] += sign * np.mean(traces["legs/load"][w, leg])
-                name = "fore" if sign > 0 else "hind"
-                row[f"length_{name}"] = np.mean(length[w])
-                row[f"angle_{name}"] = np.degrees(np.mean(a[w]))
-            row["pitch"] = np.degrees(np.mean(traces["body/pitch"][w]))
-            # the two feet's ground forces about the torso's centre of mass, + nose-up (only this pair is loaded in
-            # the window): the vertical loads at the feet's lever arms, and the horizontal forces (rebuilt as the
-            # loads were, + forward) at the torso's height above the ground; against the pitch acceleration
-            row.update(moment_vertical=0.0, moment_horizontal=0.0, pitch_acc=np.degrees(np.mean(pitch_acc[w])))
-            for leg, name in ((fore, "fore"), (hind, "hind")):
-                length, a = traces["legs/length"][:, leg], traces["legs/hip_angle"][:, leg] - traces["body/pitch"]
-                fx = -(traces["legs/knee_force"][:, leg] * np.sin(a) + traces["legs/hip_torque"][:, leg] / length
-                       * np.cos(a))
-                row[f"fx_{name}"] = np.mean(fx[w])
-                arm = feet[:, leg, 0] - traces["body/x"]
-                row["moment_vertical"] += np.mean((arm * traces["legs/load"][:, leg])[w])
-                row["moment_horizontal"] += np.mean((traces["body/z"] * fx)[w])
+                row[f"length_{name}"] = np.mean(traces["legs/length"][w, leg])
+                row[f"angle_{name}"] = np.degrees(np.mean(g["angle"][w]))
+                row[f"fx_{name}"] = np.mean(g["fx"][w])
+                row["moment_vertical"] += np.mean((g["arm"] * traces["legs/load"][:, leg])[w])
+                row["moment_horizontal"] += np.mean((traces["body/z"] * g["fx"])[w])
             # the pair's touchdowns, + fore first, in strides as the lag: the CPG's (each leg's swing end before the
             # onset, refined: events.swing_ends) and the foot's (its first sample on the ground after that swing end)
             cpg, foot = [], []
