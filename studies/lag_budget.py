@@ -18,6 +18,11 @@ split is made in the stance: the more loaded leg's stance is extended, so the st
 In a steady gait the two terms cancel stride by stride; the one that pushes the split outward holds it, the other
 restores. (The episodes' first strides start from a random CPG state, with lags of any size, so their formation is
 read on the ramps instead, where splits grow out of a trot.)
+
+Session 20: the swing term split again, by the hip angles at lift-off and at the swing end (``swing_parts``): a leg
+that lifts off with its hip further forward has less to sweep (the lift-off part, set by where the stance left
+the hip), the CPG may end the swing at another angle (the swing end's part: the hip feedback and the network), or
+the hip may sweep faster (the rate's part).
 """
 from __future__ import annotations
 
@@ -28,13 +33,15 @@ from pathlib import Path
 def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
     """Per stride n and pair: lag(n), lag(n+1) and the two terms of their difference, in strides of stride n's
     period: ``swing`` (hind - fore swing of stride n) and ``stance`` (minus the fore - hind stance before stride n+1's
-    onsets); ``check`` is the identity's residual (zero but for rounding)."""
+    onsets); ``check`` is the identity's residual (zero but for rounding). With ``legs/hip_angle`` in the traces,
+    also the swing term's three parts by the hip angles (``swing_parts``)."""
     import numpy as np
 
     from gaitsim.analysis.events import swing_ends, swing_onsets
     from gaitsim.analysis.gaits import PAIRS, strides
     st = strides(swing_onsets(traces), 0.05, t_from=t_from)
     ends = swing_ends(traces)
+    time, hip = traces["time"], traces.get("legs/hip_angle")
     out = []
     for s0, s1 in zip(st[:-1], st[1:]):
         for name, (fore, hind) in PAIRS.items():
@@ -47,10 +54,39 @@ def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
                 d.append(after[0] if len(after) == 1 else np.nan)
             swing = (d[1] - a[1]) - (d[0] - a[0])                 # hind - fore swing
             stance = (b[0] - d[0]) - (b[1] - d[1])                # fore - hind stance (next stride)
-            out.append(dict(time=s0.start, pair=name, lag=s0.lag(name), next_lag=s1.lag(name),
-                            swing=swing / s0.period, stance=-stance / s0.period,
-                            check=((b[1] - b[0]) - (a[1] - a[0]) - swing + stance) / s0.period))
+            row = dict(time=s0.start, pair=name, lag=s0.lag(name), next_lag=s1.lag(name),
+                       swing=swing / s0.period, stance=-stance / s0.period,
+                       check=((b[1] - b[0]) - (a[1] - a[0]) - swing + stance) / s0.period)
+            if hip is not None and not np.isnan(d).any():
+                row.update(swing_parts(hip, time, (fore, hind), (a[0], a[1]), d, s0.period))
+            out.append(row)
     return out
+
+
+def swing_parts(hip, time, legs, lifts, ends, period: float) -> dict:
+    """The swing term (hind - fore swing duration, strides) split exactly into three parts by the hip angles
+    (``legs/hip_angle``, relative to the torso) at the two legs' lift-offs and swing ends:
+
+        T_h - T_f = (S_h - S_f) w + S (w_h - w_f),   S = end - lift-off angle (the sweep), w = T / S,
+
+    w and S the two legs' means; S_h - S_f = (end_h - end_f) - (lift_h - lift_f). So ``lift_off`` (-(lift_h -
+    lift_f) w: a leg that lifts off further forward has less to sweep, its swing is shorter), ``swing_end`` ((end_h
+    - end_f) w: where the CPG ends the swing, by the hip feedback and the network) and ``rate`` (S (w_h - w_f):
+    how fast the hip sweeps). The lift-off angle is where the stance before left the hip. Also the two angle
+    differences themselves (rad, hind - fore)."""
+    import numpy as np
+    on = [np.interp(t, time, hip[:, leg]) for leg, t in zip(legs, lifts)]
+    end = [np.interp(t, time, hip[:, leg]) for leg, t in zip(legs, ends)]
+    dur = [e - t for t, e in zip(lifts, ends)]
+    sweep = [e - o for o, e in zip(on, end)]
+    w = [t / s for t, s in zip(dur, sweep)]
+    wm, sm = (w[0] + w[1]) / 2, (sweep[0] + sweep[1]) / 2
+    return dict(lift_off=-(on[1] - on[0]) * wm / period, swing_end=(end[1] - end[0]) * wm / period,
+                rate=sm * (w[1] - w[0]) / period, lift_off_angle=on[1] - on[0], swing_end_angle=end[1] - end[0])
+
+
+TERMS = ("stance", "swing", "lift_off", "swing_end", "rate")   # pair_budget's per-stride terms, in strides
+ANGLES = ("lift_off_angle", "swing_end_angle")                  # hind - fore hip angle at lift-off, swing end
 
 
 def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: list[str] = ()) -> None:
@@ -70,7 +106,8 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: 
         if by:
             d = d.merge(pd.read_csv(out / "manifest.csv")[["file", *by]], on="file")
         pushed = d.push.fillna(0) != 0
-        d = d[(d.k2 > 0) & (d.status == "ok") & (pushed if lean else ~pushed) & (d.pitch_damping.fillna(0) == 0)]
+        d = d[(d.status == "ok") & (pushed if lean else ~pushed) & (d.pitch_damping.fillna(0) == 0)]
+        d = d[(d.k2 > 0) | (d.steady & (d.gait == "trot") & ~d.ramp.astype(bool))]   # k2 = 0: the control
         steady, growth = [], []
         for c in d.itertuples():
             if not c.ramp and not (c.steady and c.gait in named):
@@ -96,20 +133,27 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: 
                 growth.append(row)
                 continue
             for k, pair in ((0, "pair1"), (1, "pair2")):
-                if named[c.gait][k] == "level":
-                    continue   # an in-phase pair has no split to hold
                 p = b[(b.pair == pair) & (b.time >= 5.0)]
-                sign = np.sign(getattr(c, f"lag{k + 1}"))
-                label = c.gait + "".join(f" {k}={d.loc[d.file == c.file, k].iloc[0]:g}" for k in by)
+                sign = np.sign(getattr(c, f"lag{k + 1}"))   # an in-phase pair: toward its own small lag
+                label = c.gait + (" k2=0" if c.k2 == 0 else "") + "".join(
+                    f" {k}={d.loc[d.file == c.file, k].iloc[0]:g}" for k in by)
                 steady.append(dict(gait=f"{label} (push {c.push:+g} N)" if lean else label,
-                                   role=ROLE[named[c.gait][k]], stance=sign * p.stance.median(),
-                                   swing=sign * p.swing.median()))
+                                   role=ROLE[named[c.gait][k]], lag=sign * p.lag.median(),
+                                   **{t: sign * p[t].median() for t in TERMS if t in p},
+                                   **{f"{t}_deg": np.degrees(p[t].median()) for t in ANGLES if t in p}))
         r = pd.DataFrame(steady)
-        print(f"{out}: split pairs of steady k2 > 0 {'lean probes' if lean else 'episodes'} after the warm-up, per "
-              "stride, + pushing the split outward (episode medians, then their median):")
+        print(f"{out}: pairs of steady {'lean probes' if lean else 'episodes'} (k2 = 0: trots, the control) after the warm-up, per stride, "
+              "+ pushing the split outward (an in-phase pair: away from in phase, toward its own small lag; "
+              "episode medians, then their median). The swing term's parts: the lift-off angle's, the swing end's "
+              "and the sweep rate's (swing_parts):")
         for (g, role), q in r.groupby(["gait", "role"]):
-            print(f"  {g:10s} {role:10s} {len(q):3d} pairs: stance {q.stance.median():+.4f}, swing "
-                  f"{q.swing.median():+.4f}; the stance term outward in {int((q.stance > 0).sum())} of {len(q)}")
+            parts = (f" = lift-off {q.lift_off.median():+.4f} + end {q.swing_end.median():+.4f} + rate "
+                     f"{q.rate.median():+.4f} (hind - fore hip at lift-off {q.lift_off_angle_deg.median():+.2f} deg, "
+                     f"at swing end {q.swing_end_angle_deg.median():+.2f})" if "lift_off" in q else "")
+            print(f"  {g:10s} {role:10s} {len(q):3d} pairs: |lag| {q.lag.median():.3f}, stance {q.stance.median():+.4f}, "
+                  f"swing {q.swing.median():+.4f}{parts}; the stance term outward in {int((q.stance > 0).sum())} "
+                  f"of {len(q)}")
+        r = r[r.role != "in phase"]   # the figure: the split pairs
         if png:
             _figure(r, pd.DataFrame(growth), png, f"{out}" + (", lean probes" if lean else ""))
         if growth:
@@ -128,14 +172,16 @@ def _figure(steady, growth, png: str, title: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
-    med = steady.groupby(["gait", "role"])[["stance", "swing"]].median().reset_index()
+    med = steady.groupby(["gait", "role"])[["stance", "swing", "lift_off"]].median().reset_index()
     labels = [f"{g}\n{r}" for g, r in zip(med.gait, med.role)]
     x = np.arange(len(med))
     fig, axes = plt.subplots(1, 2 if len(growth) else 1, figsize=(12, 4), constrained_layout=True,
                              gridspec_kw={"width_ratios": [3, 1]} if len(growth) else None, squeeze=False)
     a = axes[0, 0]
-    a.bar(x - 0.2, med.stance, 0.4, label="stance term (load feedback)", color="tab:blue")
-    a.bar(x + 0.2, med.swing, 0.4, label="swing term (network, hip loop)", color="tab:orange")
+    a.bar(x - 0.27, med.stance, 0.27, label="stance term (load feedback)", color="tab:blue")
+    a.bar(x, med.swing, 0.27, label="swing term", color="tab:orange")
+    a.bar(x + 0.27, med.lift_off, 0.27, label="of the swing term: the lift-off angle's part", color="tab:orange",
+          alpha=0.45, hatch="//")
     a.axhline(0, color="k", lw=0.6)
     a.set_xticks(x, labels, fontsize=7)
     a.set(ylabel="per stride [stride] (+ pushes the split outward)",
