@@ -4,6 +4,7 @@
     python studies/lag_budget.py --lean FOLDER...   # the same for their lean probes (perturbation.push)
     python studies/lag_budget.py FOLDER --figure docs/figures/lag_budget.png   # and its figure
     python studies/lag_budget.py FOLDER --by cpg.b  # read apart by a swept key (a manifest column)
+    python studies/lag_budget.py FOLDER --by perturbation.pitch_damping   # external pitch damper probes too
 
 Stride by stride, for each diagonal pair (fore f, hind h): lift-offs L (the CPG's swing onsets), swing ends D
 (events.swing_ends), so that the lag's change from one stride to the next splits exactly into two terms,
@@ -41,7 +42,7 @@ def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
     from gaitsim.analysis.gaits import PAIRS, strides
     st = strides(swing_onsets(traces), 0.05, t_from=t_from)
     ends = swing_ends(traces)
-    time, hip = traces["time"], traces.get("legs/hip_angle")
+    time, hip, pitch = traces["time"], traces.get("legs/hip_angle"), traces.get("body/pitch")
     out = []
     for s0, s1 in zip(st[:-1], st[1:]):
         for name, (fore, hind) in PAIRS.items():
@@ -59,6 +60,8 @@ def pair_budget(traces: dict, t_from: float = 0.5) -> list[dict]:
                        check=((b[1] - b[0]) - (a[1] - a[0]) - swing + stance) / s0.period)
             if hip is not None and not np.isnan(d).any():
                 row.update(swing_parts(hip, time, (fore, hind), (a[0], a[1]), d, s0.period))
+                if pitch is not None:   # the torso's pitching between the two lift-offs, part of their angle offset
+                    row["lift_off_pitch"] = np.interp(a[1], time, pitch) - np.interp(a[0], time, pitch)
             out.append(row)
     return out
 
@@ -86,7 +89,8 @@ def swing_parts(hip, time, legs, lifts, ends, period: float) -> dict:
 
 
 TERMS = ("stance", "swing", "lift_off", "swing_end", "rate")   # pair_budget's per-stride terms, in strides
-ANGLES = ("lift_off_angle", "swing_end_angle")                  # hind - fore hip angle at lift-off, swing end
+ANGLES = ("lift_off_angle", "swing_end_angle", "lift_off_pitch")   # hind - fore: hip angles at lift-off, swing end;
+#                                                                   pitch at the hind's lift-off minus at the fore's
 
 
 def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: list[str] = ()) -> None:
@@ -106,7 +110,8 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: 
         if by:
             d = d.merge(pd.read_csv(out / "manifest.csv")[["file", *by]], on="file")
         pushed = d.push.fillna(0) != 0
-        d = d[(d.status == "ok") & (pushed if lean else ~pushed) & (d.pitch_damping.fillna(0) == 0)]
+        damped = d.pitch_damping.fillna(0) != 0   # the damper probes only when read apart by their damping
+        d = d[(d.status == "ok") & (pushed if lean else ~pushed) & (~damped | ("perturbation.pitch_damping" in by))]
         d = d[(d.k2 > 0) | (d.steady & (d.gait == "trot") & ~d.ramp.astype(bool))]   # k2 = 0: the control
         steady, growth = [], []
         for c in d.itertuples():
@@ -138,18 +143,21 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: 
                 label = c.gait + (" k2=0" if c.k2 == 0 else "") + "".join(
                     f" {k}={d.loc[d.file == c.file, k].iloc[0]:g}" for k in by)
                 steady.append(dict(gait=f"{label} (push {c.push:+g} N)" if lean else label,
+                                   order=(c.k2 == 0, c.gait, *(d.loc[d.file == c.file, k].iloc[0] for k in by),
+                                          c.push if lean else 0),   # swept values in numeric order
                                    role=ROLE[named[c.gait][k]], lag=sign * p.lag.median(),
                                    **{t: sign * p[t].median() for t in TERMS if t in p},
                                    **{f"{t}_deg": np.degrees(p[t].median()) for t in ANGLES if t in p}))
-        r = pd.DataFrame(steady)
+        r = pd.DataFrame(steady).sort_values(["order", "role"], kind="stable")
         print(f"{out}: pairs of steady {'lean probes' if lean else 'episodes'} (k2 = 0: trots, the control) after the warm-up, per stride, "
               "+ pushing the split outward (an in-phase pair: away from in phase, toward its own small lag; "
               "episode medians, then their median). The swing term's parts: the lift-off angle's, the swing end's "
               "and the sweep rate's (swing_parts):")
-        for (g, role), q in r.groupby(["gait", "role"]):
+        for (g, role), q in r.groupby(["gait", "role"], sort=False):
             parts = (f" = lift-off {q.lift_off.median():+.4f} + end {q.swing_end.median():+.4f} + rate "
                      f"{q.rate.median():+.4f} (hind - fore hip at lift-off {q.lift_off_angle_deg.median():+.2f} deg, "
-                     f"at swing end {q.swing_end_angle_deg.median():+.2f})" if "lift_off" in q else "")
+                     f"of it the torso's pitch {q.lift_off_pitch_deg.median():+.2f}; at swing end "
+                     f"{q.swing_end_angle_deg.median():+.2f})" if "lift_off" in q else "")
             print(f"  {g:10s} {role:10s} {len(q):3d} pairs: |lag| {q.lag.median():.3f}, stance {q.stance.median():+.4f}, "
                   f"swing {q.swing.median():+.4f}{parts}; the stance term outward in {int((q.stance > 0).sum())} "
                   f"of {len(q)}")
