@@ -93,6 +93,11 @@ ANGLES = ("lift_off_angle", "swing_end_angle", "lift_off_pitch")   # hind - fore
 #                                                                   pitch at the hind's lift-off minus at the fore's
 
 
+def _value(v) -> str:
+    """A swept key's value as it reads in a label: numbers short (0.5, -0.4), anything else as it is."""
+    return f"{v:g}" if isinstance(v, (int, float)) else str(v)
+
+
 def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: list[str] = ()) -> None:
     """Steady split pairs: the two terms per stride after the warm-up, signed toward the pair's lag (+ pushes the
     split outward). Ramps: over the strides in which a pair's split grows out of near in phase (|lag| < 0.05 and
@@ -141,7 +146,7 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: 
                 p = b[(b.pair == pair) & (b.time >= 5.0)]
                 sign = np.sign(getattr(c, f"lag{k + 1}"))   # an in-phase pair: toward its own small lag
                 label = c.gait + (" k2=0" if c.k2 == 0 else "") + "".join(
-                    f" {k}={d.loc[d.file == c.file, k].iloc[0]:g}" for k in by)
+                    f" {k}={_value(d.loc[d.file == c.file, k].iloc[0])}" for k in by)
                 steady.append(dict(gait=f"{label} (push {c.push:+g} N)" if lean else label,
                                    order=(c.k2 == 0, c.gait, *(d.loc[d.file == c.file, k].iloc[0] for k in by),
                                           c.push if lean else 0),   # swept values in numeric order
