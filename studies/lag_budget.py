@@ -99,10 +99,10 @@ def _value(v) -> str:
 
 
 def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: list[str] = ()) -> None:
-    """Steady split pairs: the two terms per stride after the warm-up, signed toward the pair's lag (+ pushes the
-    split outward). Ramps: over the strides in which a pair's split grows out of near in phase (|lag| < 0.05 and
-    growing), each term's share of the growth, signed the same way. ``by``: swept keys (manifest columns, e.g.
-    ``cpg.b``) to read the steady pairs apart by."""
+    """Steady pairs (split and in phase; k2 = 0 trots as the control): the two terms per stride after the warm-up and
+    the swing term's parts, signed toward the pair's lag (+ pushes the split outward). Ramps: over the strides in which
+    a pair's split grows out of near in phase (|lag| < 0.05 and growing), each term's share of the growth, signed
+    the same way. ``by``: swept keys (manifest columns, e.g. ``cpg.b``) to read the steady pairs apart by."""
     import numpy as np
     import pandas as pd
 
@@ -154,18 +154,18 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: 
                                    **{t: sign * p[t].median() for t in TERMS if t in p},
                                    **{f"{t}_deg": np.degrees(p[t].median()) for t in ANGLES if t in p}))
         r = pd.DataFrame(steady).sort_values(["order", "role"], kind="stable")
-        print(f"{out}: pairs of steady {'lean probes' if lean else 'episodes'} (k2 = 0: trots, the control) after the warm-up, per stride, "
-              "+ pushing the split outward (an in-phase pair: away from in phase, toward its own small lag; "
-              "episode medians, then their median). The swing term's parts: the lift-off angle's, the swing end's "
-              "and the sweep rate's (swing_parts):")
+        print(f"{out}: pairs of steady {'lean probes' if lean else 'episodes'} (k2 = 0: trots, the control) after the "
+              "warm-up, per stride, + pushing the split outward (an in-phase pair: away from in phase, toward its own "
+              "small lag; episode medians, then their median). The swing term's parts: the lift-off angle's, the "
+              "swing end's and the sweep rate's (swing_parts):")
         for (g, role), q in r.groupby(["gait", "role"], sort=False):
             parts = (f" = lift-off {q.lift_off.median():+.4f} + end {q.swing_end.median():+.4f} + rate "
                      f"{q.rate.median():+.4f} (hind - fore hip at lift-off {q.lift_off_angle_deg.median():+.2f} deg, "
                      f"of it the torso's pitch {q.lift_off_pitch_deg.median():+.2f}; at swing end "
                      f"{q.swing_end_angle_deg.median():+.2f})" if "lift_off" in q else "")
-            print(f"  {g:10s} {role:10s} {len(q):3d} pairs: |lag| {q.lag.median():.3f}, stance {q.stance.median():+.4f}, "
-                  f"swing {q.swing.median():+.4f}{parts}; the stance term outward in {int((q.stance > 0).sum())} "
-                  f"of {len(q)}")
+            print(f"  {g:10s} {role:10s} {len(q):3d} pairs: |lag| {q.lag.median():.3f}, stance "
+                  f"{q.stance.median():+.4f}, swing {q.swing.median():+.4f}{parts}; the stance term outward in "
+                  f"{int((q.stance > 0).sum())} of {len(q)}")
         r = r[r.role != "in phase"]   # the figure: the split pairs
         if png:
             _figure(r, pd.DataFrame(growth), png, f"{out}" + (", lean probes" if lean else ""))
