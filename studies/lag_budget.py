@@ -185,7 +185,8 @@ def _figure(steady, growth, png: str, title: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
-    med = steady.groupby(["gait", "role"])[["stance", "swing", "lift_off"]].median().reset_index()
+    med = steady.groupby(["gait", "role"])[[c for c in ("stance", "swing", "lift_off") if c in steady]].median()
+    med = med.reset_index()
     labels = [f"{g}\n{r}" for g, r in zip(med.gait, med.role)]
     x = np.arange(len(med))
     fig, axes = plt.subplots(1, 2 if len(growth) else 1, figsize=(12, 4), constrained_layout=True,
@@ -193,8 +194,9 @@ def _figure(steady, growth, png: str, title: str) -> None:
     a = axes[0, 0]
     a.bar(x - 0.27, med.stance, 0.27, label="stance term (load feedback)", color="tab:blue")
     a.bar(x, med.swing, 0.27, label="swing term", color="tab:orange")
-    a.bar(x + 0.27, med.lift_off, 0.27, label="of the swing term: the lift-off angle's part", color="tab:orange",
-          alpha=0.45, hatch="//")
+    if "lift_off" in med:   # traces with hip angles (every recorded episode)
+        a.bar(x + 0.27, med.lift_off, 0.27, label="of the swing term: the lift-off angle's part", color="tab:orange",
+              alpha=0.45, hatch="//")
     a.axhline(0, color="k", lw=0.6)
     a.set_xticks(x, labels, fontsize=7)
     a.set(ylabel="per stride [stride] (+ pushes the split outward)",
