@@ -113,7 +113,8 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: 
     for out in map(Path, folders):
         d = pd.read_csv(out / "summary.csv")
         if by:
-            d = d.merge(pd.read_csv(out / "manifest.csv")[["file", *by]], on="file")
+            # a swept key the summary also has (speed: the target there, the measured speed here) reads as swept
+            d = d.merge(pd.read_csv(out / "manifest.csv")[["file", *by]], on="file", suffixes=("_measured", ""))
         pushed = d.push.fillna(0) != 0
         damped = d.pitch_damping.fillna(0) != 0   # the damper probes only when read apart by their damping
         d = d[(d.status == "ok") & (pushed if lean else ~pushed) & (~damped | ("perturbation.pitch_damping" in by))]
