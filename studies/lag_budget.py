@@ -143,14 +143,14 @@ def budgets(folders: list[str], lean: bool = False, png: str | None = None, by: 
                             row["split_swing"] += terms[1]
                 growth.append(row)
                 continue
+            swept = [d.loc[d.file == c.file, key].iloc[0] for key in by]   # this episode's swept values
+            label = c.gait + (" k2=0" if c.k2 == 0 else "") + "".join(
+                f" {key}={_value(v)}" for key, v in zip(by, swept))
             for k, pair in ((0, "pair1"), (1, "pair2")):
                 p = b[(b.pair == pair) & (b.time >= 5.0)]
                 sign = np.sign(getattr(c, f"lag{k + 1}"))   # an in-phase pair: toward its own small lag
-                label = c.gait + (" k2=0" if c.k2 == 0 else "") + "".join(
-                    f" {k}={_value(d.loc[d.file == c.file, k].iloc[0])}" for k in by)
                 steady.append(dict(gait=f"{label} (push {c.push:+g} N)" if lean else label,
-                                   order=(c.k2 == 0, c.gait, *(d.loc[d.file == c.file, k].iloc[0] for k in by),
-                                          c.push if lean else 0),   # swept values in numeric order
+                                   order=(c.k2 == 0, c.gait, *swept, c.push if lean else 0),   # numeric order
                                    role=ROLE[named[c.gait][k]], lag=sign * p.lag.median(),
                                    **{t: sign * p[t].median() for t in TERMS if t in p},
                                    **{f"{t}_deg": np.degrees(p[t].median()) for t in ANGLES if t in p}))
