@@ -1,7 +1,6 @@
 """`gaitsim sweep CONFIG`: many episodes from a sweep config, in parallel, resumable."""
 from __future__ import annotations
 
-import signal
 from pathlib import Path
 from typing import List, Optional
 
@@ -43,9 +42,7 @@ def sweep(
         n = sum(i.state == "todo" for i in items)
         typer.echo(f"{len(items)} episodes, {n} to run, into {out_dir}/")
         return
-    previous = signal.getsignal(signal.SIGTERM)
-    signal.signal(signal.SIGTERM, _terminate)
-    try:
+    try:   # Ctrl-C and SIGTERM: run_sweep stops, keeps the manifest consistent and raises KeyboardInterrupt
         df = run_sweep(sw, out=out, workers=workers, force=force, executor=executor,
                        scheduler=scheduler, progress=not quiet, log=warn)
     except ConfigError as exc:  # SweepError included
@@ -54,8 +51,6 @@ def sweep(
         out_dir = out or sw.default_out()
         fail(f"interrupted: running episodes stopped, finished ones kept; {out_dir}/manifest.csv is up to date. "
              f"Run the same command again to resume.", EXIT_FAILED)
-    finally:
-        signal.signal(signal.SIGTERM, previous)
     st = df.attrs.get("sweep", {})
     counts = df["status"].value_counts().to_dict() if not df.empty else {}
     shown = ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
@@ -69,6 +64,3 @@ def sweep(
             warn(f"... and {len(failed) - 10} more; see the manifest")
         raise typer.Exit(EXIT_FAILED)
 
-
-def _terminate(signum, frame):  # SIGTERM: stop like Ctrl-C (the sweep's own handler), so the manifest is written
-    signal.raise_signal(signal.SIGINT)

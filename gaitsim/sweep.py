@@ -748,17 +748,24 @@ class _CtrlC:
 
     @contextlib.contextmanager
     def installed(self):
-        """Handle SIGINT while inside, if this is the main thread and no one else handles it."""
+        """Handle SIGINT and SIGTERM while inside, each if this is the main thread and no one else handles it.
+
+        SIGTERM (``kill``, a batch scheduler's cancel) stops the sweep as Ctrl-C does. It is taken here and not
+        forwarded as a SIGINT, because a job started in the background (``gaitsim sweep ... &``, nohup) runs with
+        SIGINT ignored: a forwarded SIGINT was dropped there and the sweep ran on."""
         import threading
-        if (threading.current_thread() is not threading.main_thread()
-                or signal.getsignal(signal.SIGINT) is not signal.default_int_handler):
+        if threading.current_thread() is not threading.main_thread():
             yield self
             return
-        signal.signal(signal.SIGINT, self)
+        defaults = {signal.SIGINT: signal.default_int_handler, signal.SIGTERM: signal.SIG_DFL}
+        taken = [sig for sig, default in defaults.items() if signal.getsignal(sig) is default]
+        for sig in taken:
+            signal.signal(sig, self)
         try:
             yield self
         finally:
-            signal.signal(signal.SIGINT, signal.default_int_handler)
+            for sig in taken:
+                signal.signal(sig, defaults[sig])
 
 
 def _run_serial(todo: list[Episode], out: Path, done, ctrl_c: Optional[_CtrlC] = None, **_) -> None:

@@ -280,9 +280,11 @@ def test_sweep_and_gaitsim_run_give_byte_identical_datasets(tmp_path):
             assert a[name][()].tobytes() == b[name][()].tobytes(), name
 
 
-def _start(path: Path, out: Path, *extra) -> subprocess.Popen:
+def _start(path: Path, out: Path, *extra, background: bool = False) -> subprocess.Popen:
+    """The sweep CLI as a child process; ``background``: started as a shell starts ``cmd &`` (SIGINT ignored)."""
+    ignore_ctrl_c = (lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)) if background else None
     return subprocess.Popen(CLI + ["sweep", str(path), "--out", str(out), "--workers", "2", "-q", *extra],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=ignore_ctrl_c)
 
 
 def _wait_for_file(out: Path, proc: subprocess.Popen, timeout: float = 60) -> None:
@@ -343,11 +345,14 @@ def test_sigkill_mid_run_then_resume(tmp_path):
         read_episode(f)  # every file complete and valid
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["ctrl_c", "sigterm"])
-def test_ctrl_c_stops_keeps_manifest_consistent_and_resumes(tmp_path, sig):
+@pytest.mark.parametrize("sig, background", [(signal.SIGINT, False), (signal.SIGTERM, False), (signal.SIGTERM, True)],
+                         ids=["ctrl_c", "sigterm", "sigterm_background"])
+def test_ctrl_c_stops_keeps_manifest_consistent_and_resumes(tmp_path, sig, background):
+    # background: a sweep started with `&` or nohup runs with SIGINT ignored; `kill` (SIGTERM) must still stop it
+    # (it ran on to the end when SIGTERM was forwarded as a SIGINT)
     path = sweep_file(tmp_path, "sweep:\n  grid: {seed: [0, 1, 2, 3, 4, 5, 6, 7]}\n", duration=4.0)
     out = tmp_path / "out"
-    proc = _start(path, out)
+    proc = _start(path, out, background=background)
     _wait_for_file(out, proc)
     files_at_signal = len(list(out.glob("*.h5")))
     proc.send_signal(sig)
