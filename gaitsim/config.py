@@ -132,6 +132,9 @@ class SpeedRamp(_Strict):
 
 
 class PhysicsConfig(_Strict):
+    engine: Literal["pybullet", "mujoco"] = Field(
+        "pybullet", description="physics engine: pybullet (every documented result) or mujoco (a second engine, "
+                                "gaitsim.body_mujoco; pip install 'gaitsim[mujoco]')")
     timestep: float = Field(0.001, gt=0, le=0.01, description="physics step, s")
     solver_iterations: int = Field(50, ge=1, le=1000)
     gravity: float = Field(9.81, gt=0)
@@ -140,12 +143,23 @@ class PhysicsConfig(_Strict):
     contact_stiffness: Optional[float] = Field(None, gt=0, description="foot contact stiffness, N/m (None = rigid)")
     contact_damping: Optional[float] = Field(None, gt=0, description="foot contact damping, N s/m")
     record_rate: float = Field(500.0, ge=200, description="trace sampling rate, Hz")
+    mujoco_contact_timeconst: float = Field(
+        0.002, gt=0, description="mujoco only: the foot contact's time constant, s (MuJoCo's solref, critically "
+                                 "damped; at least 2 time steps); pybullet ignores it")
 
     @model_validator(mode="after")
     def _soft_contact_pair(self):
         if (self.contact_stiffness is None) != (self.contact_damping is None):
             raise KeyProblem("contact_damping" if self.contact_damping is None else "contact_stiffness",
                              "contact_stiffness and contact_damping must be given together")
+        if self.engine == "mujoco" and self.contact_stiffness is not None:
+            # MuJoCo's direct solref form is a mass-normalised acceleration, not N/m: no honest translation
+            raise KeyProblem("contact_stiffness", "is a Bullet setting (N/m); with engine: mujoco set "
+                                                  "mujoco_contact_timeconst instead")
+        if self.engine == "mujoco" and self.mujoco_contact_timeconst < 2 * self.timestep:
+            raise KeyProblem("mujoco_contact_timeconst", f"{self.mujoco_contact_timeconst:g} s is under two time "
+                                                         f"steps ({2 * self.timestep:g} s), where MuJoCo would "
+                                                         "silently raise it")
         return self
 
 

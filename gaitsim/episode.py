@@ -77,6 +77,14 @@ def _nonfinite(sen) -> str:
     return ("non-finite contact force (load)" if bad == ["load"] else f"non-finite state ({', '.join(bad)})")
 
 
+def _body(cfg: EpisodeConfig):
+    """The body in the engine the config names (``physics.engine``); both have the same methods."""
+    if cfg.physics.engine == "mujoco":
+        from gaitsim.body_mujoco import MujocoBody   # imported here: mujoco is an optional dependency
+        return MujocoBody(cfg)
+    return Body(cfg)
+
+
 def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
     """Run one episode headless. ``stop()`` returning True ends it early (Ctrl-C handling)."""
     dt = cfg.physics.timestep
@@ -90,7 +98,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
     t_fixed = float('inf') if ramp else cfg.initial.startup  # after this the speed parameters are constant
     kick = cfg.perturbation
     kick_step = -1 if kick.time is None else int(round(kick.time / dt))
-    with Body(cfg) as body:
+    with _body(cfg) as body:
         st_len = cfg.pd.stance.length_target
         ini = cfg.initial
         # legs start at ini.hip from the vertical whatever the pitch (hip joint = leg angle + pitch)

@@ -16,7 +16,7 @@ import subprocess
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent
-TRACE_MODULES = ("_quiet.py", "body.py", "config.py", "controller.py", "cpg.py", "episode.py", "model.py",
+TRACE_MODULES = ("_quiet.py", "body.py", "body_mujoco.py", "config.py", "controller.py", "cpg.py", "episode.py", "model.py",
                  "record.py")
 
 
