@@ -3,6 +3,7 @@
     python studies/foot_slip.py read results/paper     # the slides in a folder's steady constant-speed episodes
     python studies/foot_slip.py friction [--csv F]     # the medium-speed trot and canter band at other frictions
     python studies/foot_slip.py band [--csv F]         # the canter band (1.48-1.75 m/s, seeds 0-3) at 0.8-2.0
+    python studies/foot_slip.py liftoff results/paper  # who ends a stance: the foot leaving or the CPG lifting it
 
 A foot is a rigid sphere on the end of the leg, so a foot that does not slide rolls: its centre moves by
 -radius x the leg's world rotation. What is left is the slide (gaitsim.analysis.kinematics.foot_slides,
@@ -12,6 +13,9 @@ the median slide over one contact of the fore and hind feet (mm, + forward), the
 target (k2 = 0.07 seeds 0-2, k2 = 0 seed 0) with the ground's friction coefficient at 0.6, 1.0 (shipped),
 2.0 and 4.0 (Bullet multiplies it by the foot's 1.0): the gait, duty factor, flight and the slides.
 ``band`` the canter band's target speeds 1.48-1.75 m/s, k2 = 0.07, seeds 0-3, at 0.8, 1.0, 1.5 and 2.0.
+``liftoff`` (session 21, the two engines' medium trot): per target speed, how long before its CPG turns to swing
+a foot leaves the ground (median and quartiles, ms; near 0: the CPG lifts it, the foot stays down until then),
+the leg's length then and the stance's duration (rebounds filled, as the analysis' stance).
 """
 from __future__ import annotations
 
@@ -20,8 +24,10 @@ import sys
 from multiprocessing import get_context
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
+from gaitsim.analysis.footfalls import stance
 from gaitsim.analysis.kinematics import foot_slides, skeleton_of
 from gaitsim.record import read_episode
 from quick import job_row  # studies/ is the script's folder, hence on sys.path
@@ -57,6 +63,41 @@ def read(folder: Path) -> pd.DataFrame:
         **{c: (c, "median") for c in df.columns if c.endswith(("_mm", "_5mm"))}).reset_index()
 
 
+def liftoff_leads(traces: dict, t_from: float = WARMUP) -> pd.DataFrame:
+    """One row per stance that ends after ``t_from`` and is followed by a CPG swing onset: ``lead`` = swing onset
+    minus the foot's lift-off (s), the leg's ``length`` at lift-off (m) and the stance's ``duration`` (s)."""
+    t, swing, length = traces["time"], traces["legs/swing"].astype(bool), traces["legs/length"]
+    st = stance(traces["legs/contact"].astype(bool), t)
+    rows = []
+    for leg in range(st.shape[1]):
+        edges = np.diff(st[:, leg].astype(int))
+        starts, ends = np.flatnonzero(edges == 1) + 1, np.flatnonzero(edges == -1) + 1   # first sample in / out
+        for end in ends[t[ends] >= t_from]:
+            onset = np.flatnonzero(swing[end - 1:, leg])     # the CPG's swing, from the last stance sample on
+            began = starts[starts < end]
+            if len(onset) and len(began):
+                rows.append({"leg": leg, "lead": t[end - 1 + onset[0]] - t[end], "length": length[end - 1, leg],
+                             "duration": t[end] - t[began[-1]]})
+    return pd.DataFrame(rows, columns=["leg", "lead", "length", "duration"])
+
+
+def liftoff(folder: Path) -> pd.DataFrame:
+    summary = pd.read_csv(folder / "summary.csv")
+    keep = (summary.status == "ok") & ~summary.ramp.astype(bool) & summary.push.fillna(0).eq(0)
+    parts = []
+    for _, e in summary[keep].iterrows():
+        d = liftoff_leads(read_episode(folder / e.file)[0])
+        parts.append(d.assign(k2=e.k2, target=e.speed_target))
+    d = pd.concat(parts)
+    gaits = summary[keep].groupby(["k2", "speed_target"]).gait.agg(
+        lambda g: " ".join(f"{k} {v}" for k, v in g.value_counts().items()))
+    return d.groupby(["k2", "target"]).agg(
+        stances=("lead", "size"), lead_ms=("lead", lambda x: 1000 * x.median()),
+        lead_q1_ms=("lead", lambda x: 1000 * x.quantile(0.25)), lead_q3_ms=("lead", lambda x: 1000 * x.quantile(0.75)),
+        length_m=("length", "median"), stance_ms=("duration", lambda x: 1000 * x.median())).join(
+        gaits.rename("gaits").rename_axis(["k2", "target"])).reset_index()
+
+
 def one_friction(job: dict) -> dict:
     """One 20 s episode at the job's friction; its summary row (foot_slide_* are the slides' medians)."""
     return job_row(job, [f"physics.ground_friction={job['mu']}"])
@@ -87,6 +128,8 @@ if __name__ == "__main__":
     pd.set_option("display.width", 250, "display.max_rows", 200, "display.max_colwidth", 60)
     if len(sys.argv) >= 3 and sys.argv[1] == "read":
         print(read(Path(sys.argv[2])).to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+    elif len(sys.argv) >= 3 and sys.argv[1] == "liftoff":
+        print(liftoff(Path(sys.argv[2])).to_string(index=False, float_format=lambda v: f"{v:.4f}"))
     elif len(sys.argv) >= 2 and sys.argv[1] in GRIDS:
         csv = sys.argv[sys.argv.index("--csv") + 1] if "--csv" in sys.argv else None
         print(friction(sys.argv[1], csv).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
