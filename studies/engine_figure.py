@@ -1,0 +1,37 @@
+"""The gait of every constant-speed k2 > 0 episode against its measured speed, in Bullet and in MuJoCo (session 21).
+
+    python studies/engine_figure.py results/paper results/paper_mujoco docs/figures/fig_engines
+
+Two finished main jobs (the shipped one, and `gaitsim sweep configs/paper.yaml --set physics.engine=mujoco
+--out results/paper_mujoco`); the unperturbed constant-speed episodes with load feedback (no lean probes, no
+ramps), one panel per engine, drawn as the report's gait-versus-speed figure. Writes PNG and SVG.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from gaitsim.figures import gait_vs_speed
+from gaitsim.record import read_episode
+
+ENGINE_NAMES = {"pybullet": "Bullet", "mujoco": "MuJoCo"}
+
+
+def constant_speed_with_feedback(folder: Path) -> pd.DataFrame:
+    """The folder's summary rows of unperturbed constant-speed episodes with k2 > 0, with their engine's name."""
+    s = pd.read_csv(folder / "summary.csv")
+    s = s[~s.ramp.astype(bool) & s.push.fillna(0).eq(0) & (s.k2 > 0) & (s.status == "ok")]
+    if s.empty:
+        raise SystemExit(f"{folder}: no constant-speed episode with k2 > 0")
+    physics = read_episode(folder / s.file.iloc[0])[1]["physics"]      # the file's own record of its engine
+    return s.assign(engine=f"{ENGINE_NAMES.get(physics['engine'], physics['engine'])} ({folder.name})")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    df = pd.concat([constant_speed_with_feedback(Path(f)) for f in sys.argv[1:3]])
+    for p in gait_vs_speed(df, Path(sys.argv[3]), panels="engine", title="{}, k2 = 0.07 /N"):
+        print("wrote", p)
