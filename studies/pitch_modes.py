@@ -3,6 +3,7 @@
     python studies/pitch_modes.py bodies [--csv F]   # five bodies x six speeds
     python studies/pitch_modes.py top    [--csv F]   # the top point's stance hip and leg gains, 2.7 m/s
     python studies/pitch_modes.py top_candidates     # studies/top_pitch.py's candidates C and D, 2.4 and 2.7 m/s
+    python studies/pitch_modes.py bodies --set physics.engine=mujoco   # any grid, with overrides on every run
 
 The paper's model pitches once per stride at high speed without load feedback (Fig. 2); ours
 pitches twice per stride at every speed. A kick to the whole body's pitch rate
@@ -64,7 +65,8 @@ def decay_per_stride(excess: np.ndarray, floor: float = 1e-5, n: int = 8) -> flo
 def one(job: dict) -> dict:
     from gaitsim import load_config, run_episode
     from quick import MODEL
-    base = ["feedback.k2=0", f"speed={job['target']}", "seed=0", "duration=20"] + SETTINGS[job["body"]]
+    base = (["feedback.k2=0", f"speed={job['target']}", "seed=0", "duration=20"] + SETTINGS[job["body"]]
+            + list(job.get("extra", ())))
     ref = run_episode(load_config(MODEL, base))
     kicked = run_episode(load_config(MODEL, base + [f"perturbation.time={KICK_TIME}", f"perturbation.pitch_rate={KICK}"]))
     row = dict(job, status=f"{ref.status}/{kicked.status}")
@@ -87,9 +89,11 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("grid", choices=sorted(GRIDS))
     ap.add_argument("--csv")
+    ap.add_argument("--set", dest="extra", action="append", default=[], metavar="KEY=VALUE",
+                    help="an override applied to every run after the body's (e.g. physics.engine=mujoco)")
     args = ap.parse_args()
     settings, speeds = GRIDS[args.grid]
-    jobs = [dict(body=b, target=v) for b, v in itertools.product(settings, speeds)]
+    jobs = [dict(body=b, target=v, extra=tuple(args.extra)) for b, v in itertools.product(settings, speeds)]
     import pandas as pd
     from multiprocessing import get_context
     with get_context("spawn").Pool(2) as pool:
