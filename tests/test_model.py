@@ -9,6 +9,7 @@ from gaitsim.body import Body
 from gaitsim.config import config_from_dict
 from gaitsim.model import DUMMY_MASS, Geometry, bundled_urdf, generated_urdf, quadruped_urdf
 from gaitsim.sweep import config_hash
+from tests.conftest import standing_loads
 
 URDFS = sorted((bundled_urdf().parents[1]).glob("*/*.urdf"))
 
@@ -75,15 +76,7 @@ def test_standing_loads_sum_to_weight():
     """Held by stance PD with the CPG off, the four foot loads carry m*g within 2%."""
     cfg = _cfg()
     with Body(cfg) as body:
-        st = cfg.pd.stance
-        body.reset(body.standing_height(st.length_target), 0.0, 0.0, 0.0, st.length_target)
-        for _ in range(3000):
-            s = body.sense()
-            body.actuate([-20 * h - 1.0 * w for h, w in zip(s.hip, s.hip_rate)],
-                         [st.length_kp * (st.length_target - l) - st.length_kd * v
-                          for l, v in zip(s.length, s.length_rate)])
-            body.step()
-        loads = body.sense().load
+        loads = standing_loads(body, cfg)
         total = sum(loads)
         weight = 7.0 * cfg.physics.gravity
         assert total == pytest.approx(weight, rel=0.02)

@@ -11,7 +11,7 @@ from gaitsim import run_episode
 from gaitsim.analysis import summarize
 from gaitsim.body import Body
 from gaitsim.config import ConfigError, config_from_dict, load_config
-from tests.conftest import ROOT
+from tests.conftest import ROOT, standing_loads
 
 mujoco = pytest.importorskip("mujoco")
 from gaitsim.body_mujoco import MujocoBody  # noqa: E402  (needs mujoco)
@@ -56,16 +56,8 @@ def test_mujoco_reads_the_body_as_bullet_does():
 def test_mujoco_standing_loads_sum_to_weight():
     """Held by the stance PD with the CPG off, the four foot loads carry m*g within 2% (as in Bullet)."""
     cfg = _cfg()
-    st = cfg.pd.stance
     with MujocoBody(cfg) as body:
-        body.reset(body.standing_height(st.length_target), 0.0, 0.0, 0.0, st.length_target)
-        for _ in range(3000):
-            s = body.sense()
-            body.actuate([-20 * h - 1.0 * w for h, w in zip(s.hip, s.hip_rate)],
-                         [st.length_kp * (st.length_target - l) - st.length_kd * v
-                          for l, v in zip(s.length, s.length_rate)])
-            body.step()
-        loads = body.sense().load
+        loads = standing_loads(body, cfg)
     weight = 7.0 * cfg.physics.gravity
     assert sum(loads) == pytest.approx(weight, rel=0.02)
     assert all(l > 0.15 * weight for l in loads)
