@@ -23,12 +23,11 @@ import math
 import numpy as np
 
 from gaitsim import LEGS
+from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS
 from gaitsim.config import ConfigError, EpisodeConfig
 from gaitsim.controller import Sensors
 
 MUJOCO_HINT = "pip install 'gaitsim[mujoco]' (or pip install mujoco)"
-BASE_JOINTS = ("base_x", "base_z", "base_pitch")
-EXPECTED_MASS = 7.0
 
 
 def _import_mujoco():
@@ -76,12 +75,22 @@ class MujocoBody:
             raise ConfigError(f"{source}: {path}: MuJoCo cannot compile it: {exc}") from None
         self.data = mj.MjData(m)
         jid = {mj.mj_id2name(m, mj.mjtObj.mjOBJ_JOINT, j): j for j in range(m.njnt)}
-        needed = BASE_JOINTS + tuple(f"{leg}_{k}" for leg in LEGS for k in ("hip", "knee"))
-        missing = [n for n in needed if n not in jid]
+        missing = [n for n in REQUIRED_JOINTS if n not in jid]
         if missing:
-            raise ConfigError(f"{source}: {path}: joints {missing} missing; the controller needs {list(needed)}")
-        self.qpos = {n: int(m.jnt_qposadr[jid[n]]) for n in needed}
-        self.dof = {n: int(m.jnt_dofadr[jid[n]]) for n in needed}
+            raise ConfigError(f"{source}: {path}: joints {missing} missing; "
+                              f"the controller needs {list(REQUIRED_JOINTS)}")
+        # the same check as Body's: a revolute knee would run another mechanism without a word
+        hinge, slide = mj.mjtJoint.mjJNT_HINGE, mj.mjtJoint.mjJNT_SLIDE
+        names = {hinge: "revolute", slide: "prismatic", mj.mjtJoint.mjJNT_BALL: "spherical",
+                 mj.mjtJoint.mjJNT_FREE: "free"}
+        wrong = [f"{n} is {names.get(t, t)}" for n in REQUIRED_JOINTS
+                 if (t := m.jnt_type[jid[n]]) != (hinge if n == "base_pitch" or n.endswith("_hip") else slide)]
+        if wrong:
+            raise ConfigError(f"{source}: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
+                              "prismatic base_x, base_z and knees, revolute base_pitch and hips")
+        self.knee_joint = jid["LF_knee"]   # one knee's joint limit settings, for physics_settings
+        self.qpos = {n: int(m.jnt_qposadr[jid[n]]) for n in REQUIRED_JOINTS}
+        self.dof = {n: int(m.jnt_dofadr[jid[n]]) for n in REQUIRED_JOINTS}
         self.hips = [f"{leg}_hip" for leg in LEGS]
         self.knees = [f"{leg}_knee" for leg in LEGS]
         # the foot geom of each leg: the sphere on the knee's child body
@@ -148,7 +157,7 @@ class MujocoBody:
             hip_rate=tuple(float(d.qvel[v[h]]) for h in self.hips),
             length=tuple(float(d.qpos[q[k]]) + m0 for k in self.knees),
             length_rate=tuple(float(d.qvel[v[k]]) for k in self.knees),
-            load=tuple(load), contact=tuple(f > 0.0 for f in load),
+            load=tuple(float(f) for f in load), contact=tuple(bool(f > 0.0) for f in load),
         )
 
     def actuate(self, hip_torque, knee_force, push: float = 0.0, pitch_torque: float = 0.0) -> None:
@@ -169,6 +178,10 @@ class MujocoBody:
                 "ground_friction": ph.ground_friction, "foot_friction": ph.foot_friction,
                 "friction_combination": "product (as Bullet), given to the foot geom",
                 "contact_solref": list(self.solref), "contact_timeconst": ph.mujoco_contact_timeconst,
+                # MuJoCo's defaults, kept: how the contact's impedance grows with penetration, and the
+                # joint limits' own soft constraint (Bullet's limits are rigid)
+                "contact_solimp": [float(v) for v in m.geom_solimp[next(iter(self.foot_geom))]],
+                "joint_limit_solref": [float(v) for v in m.jnt_solref[self.knee_joint]],
                 "planar_lock": "URDF base chain world->slide x->slide z->hinge pitch (MuJoCo URDF import)"}
 
     def close(self) -> None:

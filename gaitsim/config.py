@@ -145,7 +145,7 @@ class PhysicsConfig(_Strict):
     record_rate: float = Field(500.0, ge=200, description="trace sampling rate, Hz")
     mujoco_contact_timeconst: float = Field(
         0.002, gt=0, description="mujoco only: the foot contact's time constant, s (MuJoCo's solref, critically "
-                                 "damped; at least 2 time steps); pybullet ignores it")
+                                 "damped; at least 2 time steps); refused with pybullet")
 
     @model_validator(mode="after")
     def _soft_contact_pair(self):
@@ -156,6 +156,13 @@ class PhysicsConfig(_Strict):
             # MuJoCo's direct solref form is a mass-normalised acceleration, not N/m: no honest translation
             raise KeyProblem("contact_stiffness", "is a Bullet setting (N/m); with engine: mujoco set "
                                                   "mujoco_contact_timeconst instead")
+        default_timeconst = type(self).model_fields["mujoco_contact_timeconst"].default
+        if self.engine != "mujoco" and self.mujoco_contact_timeconst != default_timeconst:
+            # a setting the engine would not use is refused, not ignored (as contact_stiffness with mujoco);
+            # by value: the resolved config carries every default, so "was it given" is not known here
+            raise KeyProblem("mujoco_contact_timeconst", f"is a MuJoCo setting; engine is {self.engine}: set "
+                                                         "engine: mujoco, or contact_stiffness/contact_damping "
+                                                         "for a soft Bullet contact")
         if self.engine == "mujoco" and self.mujoco_contact_timeconst < 2 * self.timestep:
             raise KeyProblem("mujoco_contact_timeconst", f"{self.mujoco_contact_timeconst:g} s is under two time "
                                                          f"steps ({2 * self.timestep:g} s), where MuJoCo would "

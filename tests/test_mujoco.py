@@ -93,6 +93,8 @@ def test_mujoco_episode_is_reproducible_and_says_its_engine():
     assert not np.array_equal(a.traces["cpg/flexor"], other.traces["cpg/flexor"])
     assert a.physics["engine"] == "mujoco" and a.physics["fixed_time_step"] == cfg.physics.timestep
     assert a.physics["mujoco_version"] == mujoco.__version__
+    assert a.physics["contact_solref"] == [cfg.physics.mujoco_contact_timeconst, 1.0]
+    assert len(a.physics["contact_solimp"]) == 5 and len(a.physics["joint_limit_solref"]) == 2
 
 
 def test_slow_walk_needs_load_feedback_in_mujoco_too():
@@ -139,3 +141,22 @@ def test_a_contact_setting_mujoco_cannot_honour_is_rejected(tmp_path, settings, 
     with pytest.raises(ConfigError, match=rf"bad.yaml.*physics.{key}.*{words}"):
         load_config(bad)
 
+
+def test_a_urdf_with_a_revolute_knee_is_refused_as_in_bullet(tmp_path):
+    """A knee of the wrong type would run another mechanism; MuJoCo's body refuses it with Body's words."""
+    import xml.etree.ElementTree as ET
+    from gaitsim.model import bundled_urdf
+    tree = ET.parse(bundled_urdf())
+    next(j for j in tree.getroot().iter("joint") if j.get("name") == "LH_knee").set("type", "revolute")
+    bad = tmp_path / "q.urdf"
+    bad.write_text(ET.tostring(tree.getroot(), encoding="unicode"))
+    with pytest.raises(ConfigError, match=r"q.urdf: wrong joint types \(LH_knee is revolute\)"):
+        MujocoBody(_cfg(model={"urdf": str(bad)}))
+
+
+def test_a_mujoco_contact_setting_is_refused_under_bullet(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("physics:\n  mujoco_contact_timeconst: 0.004\n")
+    with pytest.raises(ConfigError, match=r"bad.yaml.*physics.mujoco_contact_timeconst.*MuJoCo setting; engine is pybullet"):
+        load_config(bad)
+    assert load_config(bad, ["physics.engine=mujoco"]).physics.mujoco_contact_timeconst == 0.004
