@@ -28,6 +28,16 @@ JOINT_TYPE_NAMES = {pb.JOINT_REVOLUTE: "revolute", pb.JOINT_PRISMATIC: "prismati
                     pb.JOINT_PLANAR: "planar", pb.JOINT_FIXED: "fixed"}
 
 
+def height_touching_ground(hips, foot_radius: float, leg_length: float, leg_angle: float, pitch: float) -> float:
+    """Torso height at which the lowest foot just touches flat ground (``Body.standing_height``), from the
+    hips' (x, y, z) places in the torso frame; shared by both engines' bodies."""
+    # a hip at (x, z) in the torso frame sits at z cos(p) - x sin(p) once pitched by p: nose-down
+    # (p > 0) lowers the fore hips, nose-up the hind ones; with the centre of mass off the hips'
+    # midpoint (model.geometry.com_x) the fore and hind hips are at different |x|, so take each
+    lowest_hip = min(hz * math.cos(pitch) - hx * math.sin(pitch) for hx, _, hz in hips)
+    return leg_length * math.cos(leg_angle) + foot_radius - lowest_hip
+
+
 def _required_type(joint: str) -> int:
     return pb.JOINT_REVOLUTE if joint == "base_pitch" or joint.endswith("_hip") else pb.JOINT_PRISMATIC
 
@@ -205,12 +215,8 @@ class Body:
         ``leg_angle``; with a pitched start the legs lean with the torso, so the feet begin
         L (cos h - cos(h - p)) above the ground (0.6 mm for the main job's +-0.08 rad postures)
         and drop onto it. Left so, to keep the main job's traces."""
-        # a hip at (x, z) in the torso frame sits at z cos(p) - x sin(p) once pitched by p: nose-down
-        # (p > 0) lowers the fore hips, nose-up the hind ones; with the centre of mass off the hips'
-        # midpoint (model.geometry.com_x) the fore and hind hips are at different |x|, so take each
         hips = [pb.getJointInfo(self.robot, j, physicsClientId=self.client)[14] for j in self.hips]
-        lowest_hip = min(hz * math.cos(pitch) - hx * math.sin(pitch) for hx, _, hz in hips)
-        return leg_length * math.cos(leg_angle) + self.foot_radius - lowest_hip
+        return height_touching_ground(hips, self.foot_radius, leg_length, leg_angle, pitch)
 
     def sense(self) -> Sensors:
         c, r = self.client, self.robot

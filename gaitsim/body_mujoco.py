@@ -18,12 +18,10 @@ physics engine):
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from gaitsim import LEGS
-from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS
+from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS, height_touching_ground
 from gaitsim.config import ConfigError, EpisodeConfig
 from gaitsim.controller import Sensors
 
@@ -137,8 +135,7 @@ class MujocoBody:
         self.data.qvel[self.dof["base_pitch"]] += delta
 
     def standing_height(self, leg_length: float, leg_angle: float = 0.0, pitch: float = 0.0) -> float:
-        lowest_hip = min(hz * math.cos(pitch) - hx * math.sin(pitch) for hx, _, hz in self.hip_pos)
-        return leg_length * math.cos(leg_angle) + self.foot_radius - lowest_hip
+        return height_touching_ground(self.hip_pos, self.foot_radius, leg_length, leg_angle, pitch)
 
     def sense(self) -> Sensors:
         m, d, q, v = self.model, self.data, self.qpos, self.dof
