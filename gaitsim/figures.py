@@ -135,11 +135,11 @@ def ramp_figure(traces: dict, timeline: list[dict], title: str, path: Path) -> l
 def gait_vs_speed(df, path: Path, panels: str = "k2", title: str = "k2 = {:g} /N") -> list[Path]:
     """Gait of each constant-speed episode against its measured speed, one panel per value of the column
     ``panels`` (k2; or e.g. an engine column for studies/engine_figure.py), titled ``title.format(value)``."""
-    k2s = sorted(df[panels].unique())
-    fig, axes = plt.subplots(1, len(k2s), figsize=(5.5 * len(k2s), 4), squeeze=False, sharey=True)
+    values = sorted(df[panels].unique())
+    fig, axes = plt.subplots(1, len(values), figsize=(5.5 * len(values), 4), squeeze=False, sharey=True)
     order = list(GAITS) + ["none"]
-    for ax, k2 in zip(axes[0], k2s):
-        d = df[df[panels] == k2]
+    for ax, value in zip(axes[0], values):
+        d = df[df[panels] == value]
         for steady, marker in ((True, "o"), (False, "x")):
             e = d[d["steady"].astype(bool) == steady]
             y = [order.index(g) if g in order else len(order) - 1 for g in e["gait"]]
@@ -149,7 +149,7 @@ def gait_vs_speed(df, path: Path, panels: str = "k2", title: str = "k2 = {:g} /N
                        label="steady" if steady else "not steady (longest run shown)")
         ax.set_yticks(range(len(order)), order)
         ax.set_xlabel("measured speed [m/s]")
-        ax.set_title(title.format(k2), fontsize=10)
+        ax.set_title(title.format(value), fontsize=10)
         ax.grid(alpha=0.3)
         marks = [plt.Line2D([], [], ls="", marker=m, color="0.4") for m in ("o", "x")]
         # neutral markers (the points are coloured by gait); the top-left corner is empty in both panels

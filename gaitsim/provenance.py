@@ -6,6 +6,8 @@ whose code decides the traces (body, CPG, controller, config resolution, the epi
 URDF writer, the HDF5 writer). The analysis, report and sweep modules are left out on purpose: a
 change there changes how traces are read, not the traces, and must not make finished episodes
 stale. A sweep reruns a finished episode whose file has another digest (gaitsim/sweep.py).
+Both engines' bodies are in the one digest, so an edit to either marks every finished episode stale,
+Bullet's and MuJoCo's alike: a rerun too many, never a stale file kept.
 ``file_digest`` names a model file by content (the episode's ``urdf_sha256``, the sweep's episode names).
 """
 from __future__ import annotations
