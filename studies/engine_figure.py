@@ -15,14 +15,15 @@ import pandas as pd
 
 from gaitsim.figures import gait_vs_speed
 from gaitsim.record import read_episode
+from foot_slip import unperturbed  # studies/ is the script's folder, hence on sys.path
 
 ENGINE_NAMES = {"pybullet": "Bullet", "mujoco": "MuJoCo"}
 
 
 def constant_speed_with_feedback(folder: Path) -> pd.DataFrame:
     """The folder's summary rows of unperturbed constant-speed episodes with k2 > 0, with their engine's name."""
-    s = pd.read_csv(folder / "summary.csv")
-    s = s[~s.ramp.astype(bool) & s.push.fillna(0).eq(0) & (s.k2 > 0) & (s.status == "ok")]
+    s = unperturbed(folder)
+    s = s[s.k2 > 0]
     if s.empty:
         raise SystemExit(f"{folder}: no constant-speed episode with k2 > 0")
     physics = read_episode(folder / s.file.iloc[0])[1]["physics"]      # the file's own record of its engine

@@ -49,17 +49,26 @@ def slide_row(traces: dict, attrs: dict) -> dict:
     return row
 
 
-def read(folder: Path) -> pd.DataFrame:
+def unperturbed(folder: Path) -> pd.DataFrame:
+    """The folder's summary rows of finished constant-speed episodes without a push (no ramps, no lean probes)."""
     summary = pd.read_csv(folder / "summary.csv")
-    keep = (summary.status == "ok") & ~summary.ramp.astype(bool) & summary.push.fillna(0).eq(0)
+    return summary[(summary.status == "ok") & ~summary.ramp.astype(bool) & summary.push.fillna(0).eq(0)]
+
+
+def gait_counts(gaits: pd.Series) -> str:
+    """'trot 5 L-canter 1': the gaits of a group of episodes, most common first."""
+    return " ".join(f"{k} {v}" for k, v in gaits.value_counts().items())
+
+
+def read(folder: Path) -> pd.DataFrame:
     rows = []
-    for _, e in summary[keep].iterrows():
+    for _, e in unperturbed(folder).iterrows():
         traces, attrs = read_episode(folder / e.file)
         rows.append({"k2": e.k2, "target": e.speed_target, "gait": e.gait, "seed": e.seed,
                      **slide_row(traces, attrs)})
     df = pd.DataFrame(rows)
     return df.groupby(["k2", "target"]).agg(
-        episodes=("seed", "size"), gaits=("gait", lambda g: " ".join(f"{k} {v}" for k, v in g.value_counts().items())),
+        episodes=("seed", "size"), gaits=("gait", gait_counts),
         **{c: (c, "median") for c in df.columns if c.endswith(("_mm", "_5mm"))}).reset_index()
 
 
@@ -82,15 +91,13 @@ def liftoff_leads(traces: dict, t_from: float = WARMUP) -> pd.DataFrame:
 
 
 def liftoff(folder: Path) -> pd.DataFrame:
-    summary = pd.read_csv(folder / "summary.csv")
-    keep = (summary.status == "ok") & ~summary.ramp.astype(bool) & summary.push.fillna(0).eq(0)
+    episodes = unperturbed(folder)
     parts = []
-    for _, e in summary[keep].iterrows():
+    for _, e in episodes.iterrows():
         d = liftoff_leads(read_episode(folder / e.file)[0])
         parts.append(d.assign(k2=e.k2, target=e.speed_target))
     d = pd.concat(parts)
-    gaits = summary[keep].groupby(["k2", "speed_target"]).gait.agg(
-        lambda g: " ".join(f"{k} {v}" for k, v in g.value_counts().items()))
+    gaits = episodes.groupby(["k2", "speed_target"]).gait.agg(gait_counts)
     return d.groupby(["k2", "target"]).agg(
         stances=("lead", "size"), lead_ms=("lead", lambda x: 1000 * x.median()),
         lead_q1_ms=("lead", lambda x: 1000 * x.quantile(0.25)), lead_q3_ms=("lead", lambda x: 1000 * x.quantile(0.75)),
