@@ -13,6 +13,8 @@ import similar_body as sb  # noqa: E402
 def test_the_committed_x2_configs_are_what_the_study_writes():
     assert yaml.safe_load((ROOT / "studies" / "model_x2.yaml").read_text()) == sb.scaled_model(2.0)
     assert yaml.safe_load((ROOT / "studies" / "paper_x2.yaml").read_text()) == sb.scaled_sweep(2.0, "model_x2.yaml")
+    assert (yaml.safe_load((ROOT / "studies" / "held_out_seeds_x2.yaml").read_text())
+            == sb.scaled_sweep(2.0, "model_x2.yaml", sb.HELD_OUT))
 
 
 def test_the_body_twice_as_large_trots_sqrt2_faster_with_sqrt2_longer_strides():
