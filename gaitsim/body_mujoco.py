@@ -138,23 +138,25 @@ class MujocoBody:
         return height_touching_ground(self.hip_pos, self.foot_radius, leg_length, leg_angle, pitch)
 
     def sense(self) -> Sensors:
-        m, d, q, v = self.model, self.data, self.qpos, self.dof
+        # plain lists and ints: indexing MjData's arrays or building one MjContact per contact costs
+        # more than the physics step itself (29 against 9 us; this form: 14 us, the same values)
+        d = self.data
         load = [0.0, 0.0, 0.0, 0.0]
-        for i in range(d.ncon):
-            c = d.contact[i]
-            leg = self.foot_geom.get(c.geom1 if c.geom2 == self.ground else c.geom2 if c.geom1 == self.ground else -1)
-            if leg is not None:
-                self.mj.mj_contactForce(m, d, i, self._force)
-                load[leg] += self._force[0]
-        m0 = self.min_leg_length
+        if d.ncon:
+            con, feet, ground, force = d.contact, self.foot_geom, self.ground, self._force
+            for i, (g1, g2) in enumerate(zip(con.geom1.tolist(), con.geom2.tolist())):
+                leg = feet.get(g1 if g2 == ground else g2 if g1 == ground else -1)
+                if leg is not None:
+                    self.mj.mj_contactForce(self.model, d, i, force)
+                    load[leg] += float(force[0])
+        qp, qv = d.qpos.tolist(), d.qvel.tolist()
+        q, v, m0 = self.qpos, self.dof, self.min_leg_length
         return Sensors(
-            x=float(d.qpos[q["base_x"]]), z=float(d.qpos[q["base_z"]]), pitch=float(d.qpos[q["base_pitch"]]),
-            vx=float(d.qvel[v["base_x"]]), pitch_rate=float(d.qvel[v["base_pitch"]]),
-            hip=tuple(float(d.qpos[q[h]]) for h in self.hips),
-            hip_rate=tuple(float(d.qvel[v[h]]) for h in self.hips),
-            length=tuple(float(d.qpos[q[k]]) + m0 for k in self.knees),
-            length_rate=tuple(float(d.qvel[v[k]]) for k in self.knees),
-            load=tuple(float(f) for f in load), contact=tuple(bool(f > 0.0) for f in load),
+            x=qp[q["base_x"]], z=qp[q["base_z"]], pitch=qp[q["base_pitch"]],
+            vx=qv[v["base_x"]], pitch_rate=qv[v["base_pitch"]],
+            hip=tuple(qp[q[h]] for h in self.hips), hip_rate=tuple(qv[v[h]] for h in self.hips),
+            length=tuple(qp[q[k]] + m0 for k in self.knees), length_rate=tuple(qv[v[k]] for k in self.knees),
+            load=tuple(load), contact=tuple(f > 0.0 for f in load),
         )
 
     def actuate(self, hip_torque, knee_force, push: float = 0.0, pitch_torque: float = 0.0) -> None:
