@@ -1,12 +1,14 @@
 """Does a Bullet engine parameter let the medium trot's feet go? (gap 7, session 21)
 
-    python studies/bullet_contact_params.py        # 22 episodes of 12 s, about 1 min on 2 cores
+    python studies/bullet_contact_params.py        # 28 episodes of 12 s, about 1 min on 2 cores
 
 In Bullet the 1.08 m/s trot's feet stay down under a 1-5 N load until their CPG lifts them, dragged forward by
 18-21 mm, and the trot has no flight; in MuJoCo they leave 16-28 ms earlier, do not slide, and the trot flies
 (docs/reproduction.md, section 6, gap 7). This reruns seed 0 at 1.08 m/s target, with and without load feedback,
 under Bullet's solver and contact parameters one at a time (``pybullet.setPhysicsEngineParameter``, applied with
-the body's own call): duty factor, flight and the feet's median slide per contact (mm, fore / hind).
+the body's own call), and under a restitution of the foot-ground contact (``pybullet.changeDynamics``, given to the
+feet and the ground, each sqrt(e): Bullet multiplies the two, session 24): duty factor, flight and the feet's
+median slide per contact (mm, fore / hind).
 """
 from __future__ import annotations
 
@@ -20,6 +22,8 @@ from quick import run_overrides  # studies/ is the script's folder, hence on sys
 PARAMETERS = [{}, {"enableConeFriction": 0}, {"enableConeFriction": 1}, {"frictionERP": 0.8}, {"contactERP": 0.8},
               {"erp": 0.8}, {"contactSlop": 0.0}, {"restitutionVelocityThreshold": 0.0}, {"useSplitImpulse": 0},
               {"warmStartingFactor": 0.0}, {"solverResidualThreshold": 1e-9}]
+# restitution of the foot-ground contact, e (not an engine parameter: set on the feet and the ground)
+RESTITUTION = [{"restitution": e} for e in (0.2, 0.5, 0.8)]
 EPISODES = ("speed=1.08 duration=12 seed=0", "speed=1.08 duration=12 seed=0 feedback.k2=0")
 
 
@@ -27,11 +31,19 @@ def one(job: tuple[dict, str]) -> dict:
     extra, overrides = job
     import pybullet as pb
     original = getattr(pb, "_gaitsim_original_set", None) or pb.setPhysicsEngineParameter
-    pb._gaitsim_original_set = original          # a pool worker runs several jobs: wrap the original only
+    pb._gaitsim_original_set = original          # a pool worker runs several jobs: wrap the originals only
+    original_dyn = getattr(pb, "_gaitsim_original_dyn", None) or pb.changeDynamics
+    pb._gaitsim_original_dyn = original_dyn
+    engine = {k: v for k, v in extra.items() if k != "restitution"}
+    e = extra.get("restitution")
 
     def with_extra(**kw):
-        return original(**kw, **extra) if "fixedTimeStep" in kw else original(**kw)   # the body's own call
-    pb.setPhysicsEngineParameter = with_extra
+        return original(**kw, **engine) if "fixedTimeStep" in kw else original(**kw)   # the body's own call
+
+    def with_restitution(*args, **kw):   # the body sets friction on exactly the feet and the ground
+        return original_dyn(*args, **kw, restitution=e ** 0.5) if e and "lateralFriction" in kw else \
+            original_dyn(*args, **kw)
+    pb.setPhysicsEngineParameter, pb.changeDynamics = with_extra, with_restitution
     r = run_overrides(overrides.split())
     return {"parameter": json.dumps(extra) if extra else "(shipped)", "k2": 0.0 if "k2=0" in overrides else 0.07,
             "gait": r["gait"], "speed": r["speed"], "duty": r["duty_factor"], "flight": r["flight_fraction"],
@@ -39,7 +51,7 @@ def one(job: tuple[dict, str]) -> dict:
 
 
 if __name__ == "__main__":
-    jobs = [(p, e) for p in PARAMETERS for e in EPISODES]
+    jobs = [(p, e) for p in PARAMETERS + RESTITUTION for e in EPISODES]
     with get_context("spawn").Pool(2) as pool:
         df = pd.DataFrame(pool.map(one, jobs))
     print(df.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
