@@ -366,6 +366,20 @@ def typical_episode(cand: pd.DataFrame) -> pd.Series:
     return cand.assign(_p=-purity, _o=off).sort_values(["_p", "_o", "file"]).iloc[0]
 
 
+def set_probes_apart(df: pd.DataFrame, ramps: list[dict]) -> tuple[pd.DataFrame, pd.DataFrame, list[dict], int]:
+    """The rows of ``collect`` without the study probes, which no table of the unperturbed model counts.
+
+    Lean probes (a steady push at constant speed, ``perturbation.push`` != 0) test the paper's lean statements
+    and are reported on their own (lean.md); a pushed ramp stays (it has no table of its own). Episodes with an
+    external pitch damper (``perturbation.pitch_damping``) are left out of everything. Returns (the rows kept,
+    constant-speed and ramps; the lean probes; the ramps kept; how many damped episodes were left out)."""
+    damped = df.pitch_damping.fillna(0.0) != 0   # collect's rows carry it (episode_params)
+    n_damped, df = int(damped.sum()), df[~damped]
+    ramps = [r for r in ramps if not r.get("pitch_damping")]
+    pushed = df.push.fillna(0.0) != 0
+    return df[~pushed | df.ramp], df[pushed & ~df.ramp], ramps, n_damped
+
+
 def build_report(name: str, out: str | Path) -> Path:
     from gaitsim import figures
 
@@ -379,14 +393,7 @@ def build_report(name: str, out: str | Path) -> Path:
         raise ValueError(f"{out}: no readable episode files")
     df.to_csv(out / "summary.csv", index=False)
     first_file = df.file.iloc[0]
-    # Lean probes (a steady push, perturbation.push != 0) test the paper's lean statements; they are
-    # reported on their own (lean.md) and kept out of every table and figure of the unperturbed model.
-    # an external pitch damper (perturbation.pitch_damping) is a study probe: kept out of every table and said so
-    damped = df.pitch_damping.fillna(0.0) != 0   # collect's rows carry it (episode_params)
-    n_damped, df = int(damped.sum()), df[~damped]
-    ramps = [r for r in ramps if not r.get("pitch_damping")]
-    pushed = df.push.fillna(0.0) != 0
-    lean, df = df[pushed & ~df.ramp], df[~pushed | df.ramp]
+    df, lean, ramps, n_damped = set_probes_apart(df, ramps)
     st = st[st.file.isin(set(df.file))] if not st.empty else st
     const = df[~df.ramp & (df.status == "ok")]
     fb = const[const.k2 > 0]

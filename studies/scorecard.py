@@ -7,8 +7,11 @@ k2 = 0 trots everywhere; steady gaits at constant speed (counts, the canters' an
 speeds); the unusual canters at the top target; the ramps' sequences (a gait counts when it holds
 >= 5 strides in a row, as in the report's ramps.md) and the walk a deceleration ends in (its last run of
 >= 3 walk strides, as in studies/decel_history_figure.py); the 3x3
-rule share, overall and per gait (the unperturbed episodes). Reads only the HDF5 files
-(gaitsim.report.collect), so any folder of any study works.
+rule share, overall and per gait. Every row counts the unperturbed episodes, as the report's tables do
+(gaitsim.report.set_probes_apart), but two: the k2 = 0 control counts the lean probes too (no gait but the
+trot without feedback, leaned or not), and the last row counts the lean probes in their own cells (lean.md).
+(Before session 24 the gait counts, "U at top" and the overall 3x3 row counted the lean probes as well.)
+Reads only the HDF5 files (gaitsim.report.collect), so any folder of any study works.
 """
 from __future__ import annotations
 
@@ -20,7 +23,7 @@ import pandas as pd
 from gaitsim.analysis.gaits import FAMILY, follows
 from gaitsim.analysis.summary import established_gaits, final_walk
 from gaitsim.analysis.table import rule_share, rule_share_by_gait
-from gaitsim.report import collect
+from gaitsim.report import collect, set_probes_apart
 
 ACCEL_SEQUENCE = ("walk", "trot", "canter", "gallop")  # the paper's Fig. 4, accelerating
 DECEL_SEQUENCE = ("gallop", "canter", "trot", "walk")
@@ -36,16 +39,17 @@ def _range(d: pd.DataFrame) -> str:
 
 
 def score(out: Path) -> dict:
-    df, ramps, st = collect(out)
+    df, ramps, _ = collect(out)
+    df, lean, ramps, _ = set_probes_apart(df, ramps)
     const = df[~df.ramp.astype(bool)]
-    ok = const[const.status == "ok"]
-    off, on = ok[ok.k2 == 0], ok[ok.k2 > 0]
+    ok, lean_ok = const[const.status == "ok"], lean[lean.status == "ok"]
+    off, on = pd.concat([ok[ok.k2 == 0], lean_ok[lean_ok.k2 == 0]]), ok[ok.k2 > 0]
     steady = on[on.steady.astype(bool)]
     cls = steady.gait.map(FAMILY)
     top = on[on.speed_param >= on.speed_param.max() - 1e-9] if len(on) else on
     row = {"folder": str(out),
-           "k2=0 trot": f"{int((off.gait == 'trot').sum())}/{len(off)}",
-           "falls": int((const.status != "ok").sum()),
+           "k2=0 trot (+ leans)": f"{int((off.gait == 'trot').sum())}/{len(off)}",
+           "falls (+ leans)": int((const.status != "ok").sum() + (lean.status != "ok").sum()),
            "LS": int((steady.gait == "LS-walk").sum()), "DS": int((steady.gait == "DS-walk").sum()),
            "trot": int((cls == "trot").sum()),
            "canter": int((cls == "canter").sum()), "canter m/s": _range(steady[cls == "canter"]),
@@ -61,10 +65,11 @@ def score(out: Path) -> dict:
             row["decel ends DS"] = f"{ends.count('DS-walk')}/{len(rs)}"
     n, d = rule_share(on)
     row["3x3"] = f"{n}/{d} ({100 * n / max(d, 1):.0f}%)"
-    # per gait, unperturbed: the share above depends on how many episodes of each gait the grid holds
-    plain = on[on.push.isna() | (on.push == 0)] if "push" in on else on
-    for g, (k, m) in rule_share_by_gait(plain).items():
+    # per gait: the share above depends on how many episodes of each gait the grid holds
+    for g, (k, m) in rule_share_by_gait(on).items():
         row[f"3x3 {g}"] = f"{k}/{m}"
+    k, m = rule_share(lean_ok[lean_ok.k2 > 0])
+    row["lean probes in own cell"] = f"{k}/{m}" if m else "-"
     return row
 
 

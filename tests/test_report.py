@@ -172,3 +172,14 @@ def test_report_without_load_feedback_episodes(tmp_path):
     assert (summary.k2 == 0).all()
     stats = (out / "gait_stats.md").read_text()
     assert "| trot | 0 |" in stats and "Every stride named twice" not in stats
+
+
+def test_lean_probes_and_damped_episodes_are_set_apart_from_the_tables():
+    """set_probes_apart: a pushed constant-speed episode is a lean probe, a pushed ramp stays, a damped one goes."""
+    from gaitsim.report import set_probes_apart
+    df = pd.DataFrame({"file": list("abcde"), "ramp": [False, False, True, False, True],
+                       "push": [0.0, 1.0, 1.0, None, 0.0], "pitch_damping": [None, 0.0, 0.0, 2.0, 0.0]})
+    ramps = [{"file": "c", "pitch_damping": 0.0}, {"file": "e"}, {"file": "f", "pitch_damping": 2.0}]
+    kept, lean, ramps_kept, n_damped = set_probes_apart(df, ramps)
+    assert list(kept.file) == ["a", "c", "e"] and list(lean.file) == ["b"]
+    assert n_damped == 1 and [r["file"] for r in ramps_kept] == ["c", "e"]
