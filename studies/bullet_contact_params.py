@@ -1,6 +1,6 @@
 """Does a Bullet engine parameter let the medium trot's feet go? (gap 7, session 21)
 
-    python studies/bullet_contact_params.py        # 28 episodes of 12 s, about 1 min on 2 cores
+    python studies/bullet_contact_params.py        # 34 episodes of 12 s, about 1 min on 2 cores
 
 In Bullet the 1.08 m/s trot's feet stay down under a 1-5 N load until their CPG lifts them, dragged forward by
 18-21 mm, and the trot has no flight; in MuJoCo they leave 16-28 ms earlier, do not slide, and the trot flies
@@ -23,7 +23,9 @@ PARAMETERS = [{}, {"enableConeFriction": 0}, {"enableConeFriction": 1}, {"fricti
               {"erp": 0.8}, {"contactSlop": 0.0}, {"restitutionVelocityThreshold": 0.0}, {"useSplitImpulse": 0},
               {"warmStartingFactor": 0.0}, {"solverResidualThreshold": 1e-9}]
 # restitution of the foot-ground contact, e (not an engine parameter: set on the feet and the ground)
-RESTITUTION = [{"restitution": e} for e in (0.2, 0.5, 0.8)]
+# (Bullet ignores it below an impact speed of restitutionVelocityThreshold, 0.2 m/s by default: also without one)
+RESTITUTION = ([{"restitution": e} for e in (0.2, 0.5, 0.8)]
+               + [{"restitution": e, "restitutionVelocityThreshold": 0.0} for e in (0.2, 0.5, 0.8)])
 EPISODES = ("speed=1.08 duration=12 seed=0", "speed=1.08 duration=12 seed=0 feedback.k2=0")
 
 
