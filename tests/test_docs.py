@@ -46,3 +46,22 @@ def test_readme_commands_use_the_constraints():
     assert "pip install -c constraints.txt . && gaitsim sweep configs/paper.yaml" in readme
     assert 'pip install -c constraints.txt ".[test]" && python3 -m pytest -q' in readme
     assert "-c constraints.txt" in ci
+
+
+def test_markdown_tables_end_where_their_rows_end():
+    """A table inside a list item needs a blank line after it, or the prose below renders as table rows
+    (seven did in docs/reproduction.md until session 24). markdown-it-py comes with rich."""
+    from markdown_it import MarkdownIt
+    md = MarkdownIt("commonmark").enable("table")
+    files = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted(ROOT.glob("*/README.md")),
+             *sorted((ROOT / "urdf").glob("*/README.md"))]
+    bad = []
+    for f in files:
+        text = f.read_text()
+        lines = text.splitlines()
+        for tok in md.parse(text):
+            if tok.type == "table_open":
+                a, b = tok.map
+                bad += [f"{f.relative_to(ROOT)}:{i + 1}: {lines[i][:60]!r}" for i in range(a, b)
+                        if not lines[i].strip().startswith("|")]
+    assert not bad, "prose inside a table (add a blank line after the table):\n" + "\n".join(bad[:10])
