@@ -38,8 +38,14 @@ def height_touching_ground(hips, foot_radius: float, leg_length: float, leg_angl
     return leg_length * math.cos(leg_angle) + foot_radius - lowest_hip
 
 
+def is_revolute(joint: str) -> bool:
+    """Whether a REQUIRED_JOINTS joint must be revolute (the pitch and the hips) or prismatic (x, z, knees);
+    both engines' bodies refuse a model that differs."""
+    return joint == "base_pitch" or joint.endswith("_hip")
+
+
 def _required_type(joint: str) -> int:
-    return pb.JOINT_REVOLUTE if joint == "base_pitch" or joint.endswith("_hip") else pb.JOINT_PRISMATIC
+    return pb.JOINT_REVOLUTE if is_revolute(joint) else pb.JOINT_PRISMATIC
 
 
 class _captured_output:

@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from gaitsim import LEGS
-from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS, height_touching_ground
+from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS, height_touching_ground, is_revolute
 from gaitsim.config import ConfigError, EpisodeConfig
 from gaitsim.controller import Sensors
 
@@ -82,7 +82,7 @@ class MujocoBody:
         names = {hinge: "revolute", slide: "prismatic", mj.mjtJoint.mjJNT_BALL: "spherical",
                  mj.mjtJoint.mjJNT_FREE: "free"}
         wrong = [f"{n} is {names.get(t, t)}" for n in REQUIRED_JOINTS
-                 if (t := m.jnt_type[jid[n]]) != (hinge if n == "base_pitch" or n.endswith("_hip") else slide)]
+                 if (t := m.jnt_type[jid[n]]) != (hinge if is_revolute(n) else slide)]
         if wrong:
             raise ConfigError(f"{source}: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
                               "prismatic base_x, base_z and knees, revolute base_pitch and hips")

@@ -30,6 +30,7 @@ import pandas as pd
 from gaitsim.analysis.footfalls import stance
 from gaitsim.analysis.kinematics import foot_slides, skeleton_of
 from gaitsim.record import read_episode
+from gaitsim.report import set_probes_apart
 from quick import job_row  # studies/ is the script's folder, hence on sys.path
 
 FORE, HIND = (0, 1), (2, 3)        # column order LF, RF, LH, RH
@@ -50,9 +51,10 @@ def slide_row(traces: dict, attrs: dict) -> dict:
 
 
 def unperturbed(folder: Path) -> pd.DataFrame:
-    """The folder's summary rows of finished constant-speed episodes without a push (no ramps, no lean probes)."""
-    summary = pd.read_csv(folder / "summary.csv")
-    return summary[(summary.status == "ok") & ~summary.ramp.astype(bool) & summary.push.fillna(0).eq(0)]
+    """The folder's summary rows of finished constant-speed episodes that the report's tables count (no ramps,
+    no lean probes, no damped episodes: gaitsim.report.set_probes_apart)."""
+    summary, _, _, _ = set_probes_apart(pd.read_csv(folder / "summary.csv"), [])
+    return summary[(summary.status == "ok") & ~summary.ramp.astype(bool)]
 
 
 def gait_counts(gaits: pd.Series) -> str:
