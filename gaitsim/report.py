@@ -373,7 +373,8 @@ def set_probes_apart(df: pd.DataFrame, ramps: list[dict]) -> tuple[pd.DataFrame,
     and are reported on their own (lean.md); a pushed ramp stays (it has no table of its own). Episodes with an
     external pitch damper (``perturbation.pitch_damping``) are left out of everything. Returns (the rows kept,
     constant-speed and ramps; the lean probes; the ramps kept; how many damped episodes were left out)."""
-    damped = df.pitch_damping.fillna(0.0) != 0   # collect's rows carry it (episode_params)
+    # collect's rows carry it (episode_params); a summary.csv from before the damper has no such column
+    damped = df.pitch_damping.fillna(0.0) != 0 if "pitch_damping" in df else pd.Series(False, index=df.index)
     n_damped, df = int(damped.sum()), df[~damped]
     ramps = [r for r in ramps if not r.get("pitch_damping")]
     pushed = df.push.fillna(0.0) != 0
