@@ -132,15 +132,18 @@ class SpeedRamp(_Strict):
 
 
 class PhysicsConfig(_Strict):
-    engine: Literal["pybullet", "mujoco"] = Field(
-        "pybullet", description="physics engine: pybullet (every documented result) or mujoco (a second engine, "
-                                "gaitsim.body_mujoco; pip install 'gaitsim[mujoco]')")
+    engine: Literal["pybullet", "mujoco", "dart"] = Field(
+        "pybullet", description="physics engine: pybullet (every documented result), mujoco (a second engine, "
+                                "gaitsim.body_mujoco; pip install 'gaitsim[mujoco]') or dart (a third, ODE's "
+                                "collision and LCP solver, gaitsim.body_dart; pip install 'gaitsim[dart]')")
     timestep: float = Field(0.001, gt=0, le=0.01, description="physics step, s")
-    solver_iterations: int = Field(50, ge=1, le=1000)
+    solver_iterations: int = Field(50, ge=1, le=1000, description="pybullet and mujoco: the contact solver's "
+                                                                  "iterations; dart's solver is direct (left at 50)")
     gravity: float = Field(9.81, gt=0)
     ground_friction: float = Field(1.0, ge=0)
     foot_friction: float = Field(1.0, ge=0)
-    contact_stiffness: Optional[float] = Field(None, gt=0, description="foot contact stiffness, N/m (None = rigid)")
+    contact_stiffness: Optional[float] = Field(None, gt=0, description="pybullet only: foot contact stiffness, N/m "
+                                                                               "(None = rigid)")
     contact_damping: Optional[float] = Field(None, gt=0, description="foot contact damping, N s/m")
     record_rate: float = Field(500.0, ge=200, description="trace sampling rate, Hz")
     mujoco_contact_timeconst: float = Field(
@@ -156,6 +159,13 @@ class PhysicsConfig(_Strict):
             # MuJoCo's direct solref form is a mass-normalised acceleration, not N/m: no honest translation
             raise KeyProblem("contact_stiffness", "is a Bullet setting (N/m); with engine: mujoco set "
                                                   "mujoco_contact_timeconst instead")
+        if self.engine == "dart" and self.contact_stiffness is not None:
+            raise KeyProblem("contact_stiffness", "is a Bullet setting (N/m); engine: dart has rigid contact only "
+                                                  "(dartpy does not expose its softness)")
+        default_iterations = type(self).model_fields["solver_iterations"].default
+        if self.engine == "dart" and self.solver_iterations != default_iterations:
+            raise KeyProblem("solver_iterations", "engine: dart solves contact by a direct (Dantzig) LCP solver, "
+                                                  f"without iterations: leave it at {default_iterations}")
         default_timeconst = type(self).model_fields["mujoco_contact_timeconst"].default
         if self.engine != "mujoco" and self.mujoco_contact_timeconst != default_timeconst:
             # a setting the engine would not use is refused, not ignored (as contact_stiffness with mujoco);

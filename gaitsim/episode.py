@@ -78,10 +78,13 @@ def _nonfinite(sen) -> str:
 
 
 def _body(cfg: EpisodeConfig):
-    """The body in the engine the config names (``physics.engine``); both have the same methods."""
+    """The body in the engine the config names (``physics.engine``); all have the same methods."""
     if cfg.physics.engine == "mujoco":
         from gaitsim.body_mujoco import MujocoBody   # imported here: mujoco is an optional dependency
         return MujocoBody(cfg)
+    if cfg.physics.engine == "dart":
+        from gaitsim.body_dart import DartBody   # imported here: dartpy is an optional dependency
+        return DartBody(cfg)
     return Body(cfg)
 
 

@@ -14,10 +14,10 @@ import engine_figure  # noqa: E402
 
 @pytest.fixture(scope="module")
 def folders(tmp_path_factory):
-    """Two folders of one smoke episode each, one per engine, with a summary.csv that also lists a ramp and a
+    """Three folders of one smoke episode each, one per engine, with a summary.csv that also lists a ramp and a
     lean probe (which the figure leaves out)."""
     out = {}
-    for engine in ("pybullet", "mujoco"):
+    for engine in ("pybullet", "mujoco", "dart"):
         d = tmp_path_factory.mktemp(engine)
         run_episode(load_config(ROOT / "configs" / "smoke.yaml", [f"physics.engine={engine}"])).save(d / "a.h5")
         rows = [dict(file="a.h5", k2=0.07, ramp=False, push=None, status="ok", gait="trot", steady=True, speed=1.0),
@@ -32,8 +32,10 @@ def folders(tmp_path_factory):
 def test_each_folder_is_named_by_its_engine_and_only_unperturbed_feedback_episodes_count(folders):
     b = engine_figure.constant_speed_with_feedback(folders["pybullet"])
     m = engine_figure.constant_speed_with_feedback(folders["mujoco"])
-    assert len(b) == len(m) == 1                          # the ramp, the lean probe and k2 = 0 are left out
+    d = engine_figure.constant_speed_with_feedback(folders["dart"])
+    assert len(b) == len(m) == len(d) == 1                # the ramp, the lean probe and k2 = 0 are left out
     assert b.engine.iloc[0].startswith("Bullet (") and m.engine.iloc[0].startswith("MuJoCo (")
+    assert d.engine.iloc[0].startswith("DART (")
 
 
 def test_a_folder_without_feedback_episodes_is_refused(tmp_path):
