@@ -1,7 +1,7 @@
 """Does a Bullet engine parameter let the medium trot's feet go? (gap 7, session 21)
 
     python studies/bullet_contact_params.py          # 34 episodes of 12 s, about 1 min on 2 cores
-    python studies/bullet_contact_params.py webots   # Webots's default contact, 24 episodes (session 25)
+    python studies/bullet_contact_params.py webots   # Webots's default soft contact, 12 episodes (session 25)
 
 In Bullet the 1.08 m/s trot's feet stay down under a 1-5 N load until their CPG lifts them, dragged forward by
 18-21 mm, and the trot has no flight; in MuJoCo they leave 16-28 ms earlier, do not slide, and the trot flies
@@ -14,8 +14,10 @@ median slide per contact (mm, fore / hind).
 ``webots``: the paper ran in Webots, whose default contact (ContactProperties: softERP 0.2, softCFM 0.001 m/(N s)
 as ODE reads them; bounce 0.5 above 0.01 m/s) is soft and bouncy. ODE turns ERP and CFM at its step h into a spring
 k = ERP / (h CFM) and a damper c = (1 - ERP) / CFM: c = 800 N s/m and k = 200 / h N/m. The paper's step is not
-known (Webots's default basicTimeStep is 32 ms), so h = 1, 2, 4, 8, 16 and 32 ms, each with and without the
-bounce (restitution 0.5, Bullet's threshold at 0.01 m/s).
+known (Webots's default basicTimeStep is 32 ms), so h = 1, 2, 4, 8, 16 and 32 ms. Without the bounce: in Bullet a
+soft contact and a restitution do not combine (with restitution 0.5 and a 0.01 m/s threshold added, every h gives
+seed 0's rigid, bounceless duty factor, 0.558-0.560, and slides, 17.4-17.9 / 20.7-20.8 mm; session 25), so the
+bounce is measured on the rigid contact only (RESTITUTION above).
 """
 from __future__ import annotations
 
@@ -35,8 +37,7 @@ RESTITUTION = ([{"restitution": e} for e in (0.2, 0.5, 0.8)]
                + [{"restitution": e, "restitutionVelocityThreshold": 0.0} for e in (0.2, 0.5, 0.8)])
 EPISODES = ("speed=1.08 duration=12 seed=0", "speed=1.08 duration=12 seed=0 feedback.k2=0")
 WEBOTS_STEPS = (0.001, 0.002, 0.004, 0.008, 0.016, 0.032)   # s: the Webots step h that ERP and CFM are read at
-WEBOTS = ([{"webots_step": h} for h in WEBOTS_STEPS]
-          + [{"webots_step": h, "restitution": 0.5, "restitutionVelocityThreshold": 0.01} for h in WEBOTS_STEPS])
+WEBOTS = [{"webots_step": h} for h in WEBOTS_STEPS]
 
 
 def webots_contact(h: float, erp: float = 0.2, cfm: float = 0.001) -> list[str]:
