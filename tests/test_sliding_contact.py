@@ -1,0 +1,30 @@
+"""studies/sliding_contact.py: a sphere pulled to slide stays on the ground in the rigid engines and is pushed off
+it in MuJoCo (the measurement gap 7 rests on, docs/reproduction.md, section 2, a third engine)."""
+import sys
+
+import pytest
+
+from tests.conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "studies"))
+import sliding_contact  # noqa: E402
+
+NET = 0.5 * 9.81 * (sliding_contact.STEPS * sliding_contact.STEP) ** 2 / 2   # m slid at a net 0.5 g
+
+
+def test_a_sliding_sphere_stays_down_and_feels_coulomb_friction_in_bullet():
+    row = sliding_contact.bullet_sphere()
+    assert abs(row["rise_mm"]) < 1e-3 and row["slid_mm"] == pytest.approx(1000 * NET, rel=0.01)
+
+
+def test_a_sliding_sphere_stays_down_in_dart():
+    pytest.importorskip("dartpy")
+    row = sliding_contact.dart_sphere()
+    assert abs(row["rise_mm"]) < 1e-3 and row["slid_mm"] == pytest.approx(1000 * NET, rel=0.01)
+
+
+def test_a_sliding_sphere_is_pushed_off_the_ground_in_mujoco():
+    pytest.importorskip("mujoco")
+    row = sliding_contact.mujoco_sphere(0.002)
+    assert row["rise_mm"] > 0.3 and row["up_speed_max"] > 0.05    # while friction still acts (it slides ~98 mm)
+    assert row["slid_mm"] == pytest.approx(1000 * NET, rel=0.03)
