@@ -11,6 +11,10 @@ soft-constraint model such as MuJoCo's need not. This isolates that one differen
 sideways by 1.5 m g (half of it left over friction) for 0.2 s, at the shipped 0.5 ms step. Printed: how far the
 sphere's centre rose above its resting height, its largest upward speed, and how far it slid (98 mm if friction
 holds it back by m g and it stays down).
+
+Result (session 25): the rigid engines keep it down, MuJoCo lifts it (0.2-5.3 mm). It is not what lets MuJoCo's trot
+fly, though: there the feet do not slide before they leave, and the flight does not grow with the friction
+(docs/reproduction.md, section 2, a third engine).
 """
 from __future__ import annotations
 

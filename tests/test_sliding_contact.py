@@ -1,5 +1,5 @@
 """studies/sliding_contact.py: a sphere pulled to slide stays on the ground in the rigid engines and is pushed off
-it in MuJoCo (the measurement gap 7 rests on, docs/reproduction.md, section 2, a third engine)."""
+it in MuJoCo (one of gap 7's readings, docs/reproduction.md, section 2, a third engine)."""
 import sys
 
 import pytest
