@@ -2,9 +2,10 @@
 
 Why: the paper ran in Webots, whose physics is ODE, and Bullet and MuJoCo disagree on one result (the
 1.1 m/s trot flies in MuJoCo, not in Bullet: docs/reproduction.md, gap 7). DART is the engine nearest ODE
-that pip can install: it takes ODE's collision detector (``OdeCollisionDetector``) and solves contact as
-ODE's ``dWorldStep`` does, one boxed LCP per step by Dantzig's pivoting method (ported from ODE), with
-rigid contact. Select it with ``physics.engine: dart`` (``pip install 'gaitsim[dart]'``).
+that pip can install: ODE's collision detector (``OdeCollisionDetector``), and DART's own constraint solver for
+articulated bodies, which solves the step's contacts as one boxed LCP with the Dantzig pivoting routine ported from
+ODE (falling back on projected Gauss-Seidel if Dantzig fails); rigid contact. Select it with
+``physics.engine: dart`` (``pip install 'gaitsim[dart]'``).
 
 What differs from Bullet, and cannot be made equal (docs/modelling-choices.md, physics engine):
 
@@ -14,7 +15,9 @@ What differs from Bullet, and cannot be made equal (docs/modelling-choices.md, p
 - Friction: DART combines the two shapes' coefficients by its own rule; the ground's and the foot's are
   combined as Bullet does (product) and given to both shapes, which gives the product under either rule.
 - The Dantzig solver is direct, so there are no solver iterations: ``physics.solver_iterations`` is unused
-  and refused unless left at its default.
+  and refused unless left at its default (DART's PGS fallback keeps its own).
+- Its raw contact flickers: in the 1.08 m/s trot about half the stances have an air of a few milliseconds in them
+  (Bullet's: 1%). The analysis fills airs under 80 ms (docs/analysis.md); the controller sees them in its load.
 """
 from __future__ import annotations
 
@@ -117,6 +120,8 @@ class DartBody:
         solver = world.getConstraintSolver()
         solver.setCollisionDetector(dart.collision.OdeCollisionDetector())
         self._lcp = solver.getBoxedLcpSolver().getType()
+        fallback = solver.getSecondaryBoxedLcpSolver()
+        self._lcp_fallback = fallback.getType() if fallback is not None else None
         self._n = sk.getNumDofs()
         self._forces = np.zeros(self._n)
         self._index = [self.dof[n] for n in ("base_x", "base_z", "base_pitch")]
@@ -180,7 +185,8 @@ class DartBody:
         return {"engine": "dart", "dartpy_version": self.dart.__version__,
                 "fixed_time_step": float(self.world.getTimeStep()),
                 "collision_detector": self.world.getConstraintSolver().getCollisionDetector().getType(),
-                "lcp_solver": self._lcp, "num_solver_iterations": "none (direct pivoting solver)",
+                "lcp_solver": self._lcp, "lcp_fallback": self._lcp_fallback,
+                "num_solver_iterations": "none (direct pivoting solver; the fallback's own if it is used)",
                 "gravity_z": float(self.world.getGravity()[2]),
                 "ground_friction": ph.ground_friction, "foot_friction": ph.foot_friction,
                 "friction_combination": "product (as Bullet), given to the foot and the ground",

@@ -144,7 +144,7 @@ class PhysicsConfig(_Strict):
     foot_friction: float = Field(1.0, ge=0)
     contact_stiffness: Optional[float] = Field(None, gt=0, description="pybullet only: foot contact stiffness, N/m "
                                                                                "(None = rigid)")
-    contact_damping: Optional[float] = Field(None, gt=0, description="foot contact damping, N s/m")
+    contact_damping: Optional[float] = Field(None, gt=0, description="pybullet only: foot contact damping, N s/m")
     record_rate: float = Field(500.0, ge=200, description="trace sampling rate, Hz")
     mujoco_contact_timeconst: float = Field(
         0.002, gt=0, description="mujoco only: the foot contact's time constant, s (MuJoCo's solref, critically "
@@ -170,9 +170,10 @@ class PhysicsConfig(_Strict):
         if self.engine != "mujoco" and self.mujoco_contact_timeconst != default_timeconst:
             # a setting the engine would not use is refused, not ignored (as contact_stiffness with mujoco);
             # by value: the resolved config carries every default, so "was it given" is not known here
+            other = ("; dart's contact is rigid only" if self.engine == "dart"
+                     else ", or contact_stiffness/contact_damping for a soft Bullet contact")
             raise KeyProblem("mujoco_contact_timeconst", f"is a MuJoCo setting; engine is {self.engine}: set "
-                                                         "engine: mujoco, or contact_stiffness/contact_damping "
-                                                         "for a soft Bullet contact")
+                                                         f"engine: mujoco{other}")
         if self.engine == "mujoco" and self.mujoco_contact_timeconst < 2 * self.timestep:
             raise KeyProblem("mujoco_contact_timeconst", f"{self.mujoco_contact_timeconst:g} s is under two time "
                                                          f"steps ({2 * self.timestep:g} s), where MuJoCo would "

@@ -2,6 +2,7 @@
 
     python studies/bullet_contact_params.py          # 34 episodes of 12 s, about 1 min on 2 cores
     python studies/bullet_contact_params.py webots   # Webots's default soft contact, 12 episodes (session 25)
+    python studies/bullet_contact_params.py webots_bounce   # the same with Webots's bounce 0.5 above 0.01 m/s
 
 In Bullet the 1.08 m/s trot's feet stay down under a 1-5 N load until their CPG lifts them, dragged forward by
 18-21 mm, and the trot has no flight; in MuJoCo they leave 16-28 ms earlier, do not slide, and the trot flies
@@ -14,10 +15,10 @@ median slide per contact (mm, fore / hind).
 ``webots``: the paper ran in Webots, whose default contact (ContactProperties: softERP 0.2, softCFM 0.001 m/(N s)
 as ODE reads them; bounce 0.5 above 0.01 m/s) is soft and bouncy. ODE turns ERP and CFM at its step h into a spring
 k = ERP / (h CFM) and a damper c = (1 - ERP) / CFM: c = 800 N s/m and k = 200 / h N/m. The paper's step is not
-known (Webots's default basicTimeStep is 32 ms), so h = 1, 2, 4, 8, 16 and 32 ms. Without the bounce: in Bullet a
-soft contact and a restitution do not combine (with restitution 0.5 and a 0.01 m/s threshold added, every h gives
-seed 0's rigid, bounceless duty factor, 0.558-0.560, and slides, 17.4-17.9 / 20.7-20.8 mm; session 25), so the
-bounce is measured on the rigid contact only (RESTITUTION above).
+known (Webots's default basicTimeStep is 32 ms), so h = 1, 2, 4, 8, 16 and 32 ms. ``webots_bounce`` adds the
+bounce (restitution 0.5, Bullet's threshold at 0.01 m/s): in Bullet the soft contact and the restitution together
+give, at every h, seed 0's rigid, bounceless numbers (duty 0.558-0.560, slides 17.4-17.9 / 20.7-20.8 mm; session
+25), which reads as one of the two settings not taking effect rather than as a contact law.
 """
 from __future__ import annotations
 
@@ -38,6 +39,7 @@ RESTITUTION = ([{"restitution": e} for e in (0.2, 0.5, 0.8)]
 EPISODES = ("speed=1.08 duration=12 seed=0", "speed=1.08 duration=12 seed=0 feedback.k2=0")
 WEBOTS_STEPS = (0.001, 0.002, 0.004, 0.008, 0.016, 0.032)   # s: the Webots step h that ERP and CFM are read at
 WEBOTS = [{"webots_step": h} for h in WEBOTS_STEPS]
+WEBOTS_BOUNCE = [{"webots_step": h, "restitution": 0.5, "restitutionVelocityThreshold": 0.01} for h in WEBOTS_STEPS]
 
 
 def webots_contact(h: float, erp: float = 0.2, cfm: float = 0.001) -> list[str]:
@@ -71,7 +73,7 @@ def one(job: tuple[dict, str]) -> dict:
 
 if __name__ == "__main__":
     import sys
-    settings = WEBOTS if sys.argv[1:] == ["webots"] else PARAMETERS + RESTITUTION
+    settings = {"webots": WEBOTS, "webots_bounce": WEBOTS_BOUNCE}.get(" ".join(sys.argv[1:]), PARAMETERS + RESTITUTION)
     jobs = [(p, e) for p in settings for e in EPISODES]
     with get_context("spawn").Pool(2) as pool:
         df = pd.DataFrame(pool.map(one, jobs))

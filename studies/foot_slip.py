@@ -4,6 +4,7 @@
     python studies/foot_slip.py friction [--csv F]     # the medium-speed trot and canter band at other frictions
     python studies/foot_slip.py band [--csv F]         # the canter band (1.48-1.75 m/s, seeds 0-3) at 0.8-2.0
     python studies/foot_slip.py liftoff results/paper  # who ends a stance: the foot leaving or the CPG lifting it
+    python studies/foot_slip.py stances results/paper  # slides over whole stances (short airs filled), for engines
 
 A foot is a rigid sphere on the end of the leg, so a foot that does not slide rolls: its centre moves by
 -radius x the leg's world rotation. What is left is the slide (gaitsim.analysis.kinematics.foot_slides,
@@ -16,6 +17,10 @@ target (k2 = 0.07 seeds 0-2, k2 = 0 seed 0) with the ground's friction coefficie
 ``liftoff`` (session 21, the two engines' medium trot): per target speed, how long before its CPG turns to swing
 a foot leaves the ground (median and quartiles, ms; near 0: the CPG lifts it, the foot stays down until then),
 the leg's length then and the stance's duration (rebounds filled, as the analysis' stance).
+``stances`` (session 25, to compare engines whose contact flickers: DART's and MuJoCo's raw contact breaks off for a
+few milliseconds within many stances, which ``read`` counts as separate contacts): per target speed, the share of
+stances (airs under the analysis' 80 ms filled) with a short air in them, the median slide over the whole stance and
+over its last 20 ms (mm, fore / hind), and how much of that last-20-ms movement happened while the raw contact was off.
 """
 from __future__ import annotations
 
@@ -28,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from gaitsim.analysis.footfalls import stance
-from gaitsim.analysis.kinematics import foot_slides, skeleton_of
+from gaitsim.analysis.kinematics import contact_runs, foot_positions, foot_slides, leg_angles, skeleton_of
 from gaitsim.record import read_episode
 from gaitsim.report import set_probes_apart
 from quick import job_row  # studies/ is the script's folder, hence on sys.path
@@ -48,6 +53,43 @@ def slide_row(traces: dict, attrs: dict) -> dict:
         row[f"{name}_late_mm"] = 1000 * x.slide_late.median()
         row[f"{name}_over_5mm"] = (x.slide.abs() > 0.005).mean()
     return row
+
+
+LAST = 0.020                       # s: the end of a stance that ``stances`` reads
+
+
+def stance_rows(traces: dict, attrs: dict) -> list[dict]:
+    """One row per filled stance from WARMUP on (at least 10 rows): leg, whether the raw contact broke off inside it,
+    the foot's forward movement over it and over its last LAST s, and the part of the latter made with no contact."""
+    t, raw = traces["time"], traces["legs/contact"].astype(bool)
+    filled = stance(raw, t)
+    sk = skeleton_of(attrs)
+    rolled = foot_positions(traces, sk)[..., 0] + sk.foot_radius * leg_angles(traces)
+    n_last = max(1, int(round(LAST / (t[1] - t[0]))))
+    rows = []
+    for j in range(raw.shape[1]):
+        for a, b in contact_runs(filled[:, j]):
+            if t[a] < WARMUP or b - a < max(10, n_last + 1):
+                continue
+            step = np.diff(rolled[b - 1 - n_last:b, j])
+            off = ~raw[b - n_last:b, j]                       # the sample each movement step ends on
+            rows.append({"leg": j, "has_air": bool((~raw[a:b, j]).any()), "slide": rolled[b - 1, j] - rolled[a, j],
+                         "slide_last": float(step.sum()), "slide_last_air": float(step[off].sum())})
+    return rows
+
+
+def stances(folder: Path) -> pd.DataFrame:
+    parts = []
+    for _, e in unperturbed(folder).iterrows():
+        traces, attrs = read_episode(folder / e.file)
+        parts.append(pd.DataFrame(stance_rows(traces, attrs)).assign(k2=e.k2, target=e.speed_target))
+    d = pd.concat(parts)
+    d["end"] = np.where(d.leg.isin(FORE), "fore", "hind")
+    g = d.groupby(["k2", "target", "end"]).agg(
+        stances=("slide", "size"), with_air=("has_air", "mean"), slide_mm=("slide", lambda x: 1000 * x.median()),
+        last_20ms_mm=("slide_last", lambda x: 1000 * x.median()),
+        last_20ms_airborne_mm=("slide_last_air", lambda x: 1000 * x.median()))
+    return g.reset_index()
 
 
 def unperturbed(folder: Path) -> pd.DataFrame:
@@ -137,6 +179,8 @@ if __name__ == "__main__":
     pd.set_option("display.width", 250, "display.max_rows", 200, "display.max_colwidth", 60)
     if len(sys.argv) >= 3 and sys.argv[1] == "read":
         print(read(Path(sys.argv[2])).to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+    elif len(sys.argv) >= 3 and sys.argv[1] == "stances":
+        print(stances(Path(sys.argv[2])).to_string(index=False, float_format=lambda v: f"{v:.2f}"))
     elif len(sys.argv) >= 3 and sys.argv[1] == "liftoff":
         print(liftoff(Path(sys.argv[2])).to_string(index=False, float_format=lambda v: f"{v:.4f}"))
     elif len(sys.argv) >= 2 and sys.argv[1] in GRIDS:

@@ -1,6 +1,6 @@
 """Does MuJoCo's contact impedance let the medium trot fly? (gap 7, session 25)
 
-    python studies/mujoco_solimp.py     # 12 episodes of 12 s, about 40 s on 2 cores
+    python studies/mujoco_solimp.py     # 12 episodes of 12 s, about 15 s on 2 cores
 
 MuJoCo's soft contact enforces a fraction d of each constraint, d growing from solimp[0] to solimp[1] over
 solimp[2] m of penetration (default 0.9, 0.95, 0.001). Not a config key: the foot and ground geoms' solimp is set

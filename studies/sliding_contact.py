@@ -2,9 +2,9 @@
 
     python studies/sliding_contact.py      # a few seconds
 
-Why: in the 1.08 m/s trot the rigid-contact engines (Bullet, DART with ODE's LCP solver) drag each foot forward
-at the end of its stance, 13-21 mm, until the CPG lifts it, and the trot has no flight; in MuJoCo the feet leave
-16-28 ms early, do not slide, and the trot flies, the more the stiffer its contact (docs/reproduction.md, section
+Why: in the 1.08 m/s trot the rigid-contact engines (Bullet, DART with ODE's LCP routine) drag each foot forward
+over its stance, 18-21 mm, until the CPG lifts it, and the trot has no flight; in MuJoCo the feet leave
+16-28 ms early, hardly slide while in contact, and the trot flies, the more the stiffer its contact (docs/reproduction.md, section
 6, gap 7). Coulomb friction with complementarity (the LCP) lets a sliding body stay on the ground; a convex,
 soft-constraint model such as MuJoCo's need not. This isolates that one difference: a 1 kg sphere of the feet's
 1 cm radius, planar (x and z only, no rolling), friction 1 against a plane, settled at rest for 1 s, then pulled
@@ -12,9 +12,10 @@ sideways by 1.5 m g (half of it left over friction) for 0.2 s, at the shipped 0.
 sphere's centre rose above its resting height, its largest upward speed, and how far it slid (98 mm if friction
 holds it back by m g and it stays down).
 
-Result (session 25): the rigid engines keep it down, MuJoCo lifts it (0.2-5.3 mm). It is not what lets MuJoCo's trot
-fly, though: there the feet do not slide before they leave, and the flight does not grow with the friction
-(docs/reproduction.md, section 2, a third engine).
+Result (session 25): Bullet (rigid or soft) and DART keep it down, MuJoCo lifts it (0.2-5.3 mm). MuJoCo's trot's feet
+fit it (over a stance's last 20 ms they make and break contact while moving forward 2-5 mm), but no MuJoCo setting
+found removes the coupling, so it is not shown to be what lets them go (docs/reproduction.md, section 2, a third
+engine).
 """
 from __future__ import annotations
 

@@ -35,7 +35,8 @@ def test_every_shipped_urdf_loads_and_steps_in_dart(urdf, capfd):
         if v.dtype.kind == "f":
             assert np.isfinite(v).all(), k
     out, err = capfd.readouterr()
-    assert "Warning" not in out + err and "Error" not in out + err, out + err
+    said = (out + err).lower()
+    assert "warning" not in said and "error" not in said, out + err
 
 
 def test_dart_reads_the_body_as_bullet_does():
@@ -52,7 +53,49 @@ def test_dart_reads_the_body_as_bullet_does():
         sd, sb = d.sense(), b.sense()
         for name in ("x", "z", "pitch", "vx", "pitch_rate", "hip", "length"):
             assert np.allclose(getattr(sd, name), getattr(sb, name), atol=1e-9), name
-        assert sd.load == (0.0,) * 4   # 0.3 m up: no foot touches
+        for body in (d, b):   # one step in the air: the same free fall, and no foot touches 0.3 m up
+            body.actuate([0] * 4, [0] * 4)
+            body.step()
+        sd, sb = d.sense(), b.sense()
+        for name in ("z", "vx", "pitch_rate", "hip_rate", "length_rate"):
+            assert np.allclose(getattr(sd, name), getattr(sb, name), atol=1e-6), name
+        assert sd.load == (0.0,) * 4
+
+
+def test_each_load_belongs_to_its_own_leg_as_in_bullet():
+    """Standing under a 5 N m nose-down torque on the body, the fore feet carry more than the hind ones, leg for leg as
+    in Bullet: a foot mapped to the wrong leg would swap fore and hind loads."""
+    cfg = _cfg()
+    loads = {}
+    for make in (Body, DartBody):
+        with make(cfg) as body:
+            st = cfg.pd.stance
+            body.reset(body.standing_height(st.length_target), 0.0, 0.0, 0.0, st.length_target)
+            for _ in range(3000):
+                s = body.sense()
+                body.actuate([-20 * h - 1.0 * w for h, w in zip(s.hip, s.hip_rate)],
+                             [st.length_kp * (st.length_target - l) - st.length_kd * v
+                              for l, v in zip(s.length, s.length_rate)], pitch_torque=5.0)
+                body.step()
+            loads[make.__name__] = np.array(body.sense().load)
+    from gaitsim import LEGS
+    fore = [i for i, leg in enumerate(LEGS) if leg.endswith("F")]
+    hind = [i for i, leg in enumerate(LEGS) if leg.endswith("H")]
+    for name, l in loads.items():
+        assert l[fore].min() > l[hind].max() + 5.0, (name, l)
+    assert np.allclose(loads["DartBody"], loads["Body"], rtol=0.02), loads
+
+
+def test_dart_enforces_the_hip_limit_as_bullet_does():
+    """In the air, a hip driven forward by 5 N m stops at the URDF's 1.6 rad limit (within 0.1 rad, as Bullet's)."""
+    cfg = _cfg()
+    with DartBody(cfg) as body:
+        body.reset(1.0, 0.0, 0.0, 0.0, 0.15)
+        for _ in range(2000):
+            body.actuate([5.0, 0.0, 0.0, 0.0], [0.0] * 4)
+            body.step()
+        hip = body.sense().hip[0]
+    assert 1.5 < hip < 1.7
 
 
 def test_dart_standing_loads_sum_to_weight():
@@ -111,6 +154,7 @@ def test_dart_episode_is_reproducible_and_says_its_engine():
     assert a.physics["engine"] == "dart" and a.physics["fixed_time_step"] == cfg.physics.timestep
     assert a.physics["dartpy_version"] == dartpy.__version__
     assert a.physics["collision_detector"] == "ode" and a.physics["lcp_solver"] == "DantzigBoxedLcpSolver"
+    assert a.physics["lcp_fallback"] == "PgsBoxedLcpSolver"
 
 
 def test_slow_walk_needs_load_feedback_in_dart_too():
@@ -141,9 +185,9 @@ def test_the_gait_sequence_emerges_in_dart(speed, family):
 
 
 @pytest.mark.slow
-def test_rigid_contact_gives_the_medium_trot_no_flight_in_either_rigid_engine():
-    """Gap 7 located (docs/reproduction.md): at 1.08 m/s, seed 0, k2 = 0.07, the two rigid-contact engines (Bullet,
-    DART with ODE's solver) trot with a duty factor of about 0.56 and no flight; MuJoCo's soft contact flies."""
+def test_the_medium_trot_flies_in_mujoco_only():
+    """Gap 7 (docs/reproduction.md): at 1.08 m/s, seed 0, k2 = 0.07, Bullet and DART (rigid contact) trot with a
+    duty factor of about 0.56 and no flight; MuJoCo (soft contact) trots with flight."""
     rows = {}
     for engine in ("pybullet", "dart", "mujoco"):
         r = run_episode(load_config(MODEL, ["duration=12", "analysis.warmup=5", "speed=1.08", "seed=0",
@@ -164,7 +208,7 @@ def test_dartpy_missing_is_a_clear_error(monkeypatch):
 @pytest.mark.parametrize("settings, key, words", [
     ({"contact_stiffness": 1e5, "contact_damping": 300}, "contact_stiffness", "rigid contact only"),
     ({"solver_iterations": 20}, "solver_iterations", "without iterations"),
-    ({"mujoco_contact_timeconst": 0.004}, "mujoco_contact_timeconst", "MuJoCo setting; engine is dart"),
+    ({"mujoco_contact_timeconst": 0.004}, "mujoco_contact_timeconst", "MuJoCo setting; engine is dart.*rigid only"),
 ])
 def test_a_setting_dart_cannot_honour_is_rejected(tmp_path, settings, key, words):
     bad = tmp_path / "bad.yaml"
