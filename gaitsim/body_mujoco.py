@@ -67,6 +67,7 @@ class MujocoBody:
         floor.contype, floor.conaffinity = 1, 2
         floor.solref = self.solref
         floor.friction = [0.0, 0.005, 0.0001]
+        self._edit_spec(spec)
         try:
             m = self.model = spec.compile()
         except Exception as exc:
@@ -115,6 +116,9 @@ class MujocoBody:
         self.foot_radius = float(m.geom_size[next(iter(self.foot_geom))][0])
         self.hip_pos = [tuple(m.body_pos[m.jnt_bodyid[jid[h]]]) for h in self.hips]   # in the torso frame
         self._force = np.zeros(6)
+
+    def _edit_spec(self, spec) -> None:
+        """A subclass's last change to the model before it is compiled (studies/mujoco_friction_ref.py); none here."""
 
     # -- the interface of gaitsim.body.Body ------------------------------------------------
     def total_mass(self) -> float:

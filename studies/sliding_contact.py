@@ -12,10 +12,9 @@ sideways by 1.5 m g (half of it left over friction) for 0.2 s, at the shipped 0.
 sphere's centre rose above its resting height, its largest upward speed, and how far it slid (98 mm if friction
 holds it back by m g and it stays down).
 
-Result (session 25): Bullet (rigid or soft) and DART keep it down, MuJoCo lifts it (0.2-5.3 mm). MuJoCo's trot's feet
-fit it (over a stance's last 20 ms they make and break contact while moving forward 2-5 mm), but no MuJoCo setting
-found removes the coupling, so it is not shown to be what lets them go (docs/reproduction.md, section 2, a third
-engine).
+Result (session 25): Bullet (rigid or soft) and DART keep it down, MuJoCo lifts it (0.2-5.3 mm). Weakened (its friction
+directions' own reference, studies/mujoco_friction_ref.py), the lift falls 13-fold and MuJoCo's medium trot loses its
+flight (docs/reproduction.md, section 2, a third engine).
 """
 from __future__ import annotations
 

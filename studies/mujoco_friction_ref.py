@@ -1,0 +1,91 @@
+"""Is it MuJoCo's sliding coupling that lets the medium trot's feet go? An intervention (gap 7, session 25).
+
+    python studies/mujoco_friction_ref.py      # 12 episodes of 12 s and the sphere, about 15 s on 2 cores
+
+studies/sliding_contact.py shows MuJoCo lifting a sphere pulled to slide (0.9 mm at its 2 ms contact); there the
+lift falls 13-fold when the friction directions alone get a softer reference (``solreffriction`` 20 ms instead of
+the contact's 2 ms), while the sphere still slides as Coulomb friction says. Here the same change is made on the
+feet (explicit foot-ground contact pairs, the normal direction left at 2 ms) and the 1.08 m/s trot rerun, seeds 0-1
+with k2 = 0.07 and seed 0 with k2 = 0: if the coupling is what ends the stance early, the duty factor should rise
+towards the rigid engines' 0.56 and the flight fall. Also printed: the feet's slide over the whole stance and over its
+last 20 ms (short airs filled, as ``foot_slip.py stances``), since softer friction lets a loaded foot creep.
+"""
+from __future__ import annotations
+
+from multiprocessing import get_context
+
+FRICTION_TIMECONSTS = [None, 0.002, 0.005, 0.02]   # s; None: no pairs (the shipped MuJoCo contact); 0.002: pairs, same reference
+EPISODES = [(0, 0.07), (1, 0.07), (0, 0.0)]   # (seed, k2)
+
+
+def sphere_lift(friction_timeconst: float | None) -> float:
+    """The sphere of sliding_contact.py (2 ms contact), its rise in mm with the friction's own reference."""
+    import mujoco
+    from sliding_contact import MASS, MU, PULL, RADIUS, SETTLE, STEP, STEPS
+    extra = f'solreffriction="{friction_timeconst} 1"' if friction_timeconst else ""
+    xml = (f'<mujoco><option timestep="{STEP}" cone="elliptic" solver="Newton" iterations="50"/><worldbody>'
+           '<geom name="g" type="plane" size="0 0 1" contype="0" conaffinity="0"/>'
+           f'<body pos="0 0 {RADIUS}"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 0 1"/>'
+           f'<geom name="s" type="sphere" size="{RADIUS}" mass="{MASS}" contype="0" conaffinity="0"/></body>'
+           f'</worldbody><contact><pair geom1="s" geom2="g" condim="3" friction="{MU} {MU} 0.005 0.0001 0.0001" '
+           f'solref="0.002 1" {extra}/></contact></mujoco>')
+    m = mujoco.MjModel.from_xml_string(xml)
+    d = mujoco.MjData(m)
+    for _ in range(SETTLE):
+        mujoco.mj_step(m, d)
+    z0, top = d.qpos[1], d.qpos[1]
+    for _ in range(STEPS):
+        d.qfrc_applied[0] = PULL
+        mujoco.mj_step(m, d)
+        top = max(top, d.qpos[1])
+    return 1000 * (top - z0)
+
+
+def with_friction_ref(tc: float | None):
+    """A MujocoBody whose four feet touch the ground through explicit contact pairs whose friction directions have
+    their own reference time constant ``tc`` (s; the normal direction keeps the contact's); None: MujocoBody itself."""
+    import gaitsim.body_mujoco as bm
+    if tc is None:
+        return bm.MujocoBody
+
+    class WithFrictionRef(bm.MujocoBody):
+        def _edit_spec(self, spec):
+            mj, mu = self.mj, self.friction
+            for k, g in enumerate(g for g in spec.geoms if g.type == mj.mjtGeom.mjGEOM_SPHERE):   # the four feet
+                g.name = g.name or f"foot{k}"
+                g.contype = g.conaffinity = 0     # the pair below is the foot's only contact
+                pair = spec.add_pair()
+                pair.geomname1, pair.geomname2 = g.name, "ground"
+                pair.condim, pair.friction = 3, [mu, mu, 0.005, 0.0001, 0.0001]
+                pair.solref, pair.solreffriction = self.solref, [tc, 1.0]
+    return WithFrictionRef
+
+
+def one(job) -> dict:
+    tc, seed, k2 = job
+    import numpy as np
+    import gaitsim.body_mujoco as bm
+    from foot_slip import stance_rows
+    from gaitsim.analysis import summarize
+    from gaitsim.config import load_config
+    from gaitsim.episode import run_episode
+    from quick import MODEL  # studies/ is the script's folder, hence on sys.path
+
+    bm.MujocoBody = with_friction_ref(tc)   # gaitsim.episode imports it from the module when the episode starts
+    r = run_episode(load_config(MODEL, ["duration=12", "analysis.warmup=5", "speed=1.08", f"seed={seed}",
+                                        f"feedback.k2={k2}", "physics.engine=mujoco"]))
+    row = summarize(r.traces, r.attrs())
+    feet = stance_rows(r.traces, r.attrs())
+    return {"friction_ref_ms": "contact's (2)" if tc is None else f"{1000 * tc:g}", "seed": seed, "k2": k2,
+            "gait": row["gait"], "duty": row["duty_factor"], "flight": row["flight_fraction"],
+            "slide_mm": 1000 * np.median([f["slide"] for f in feet]),
+            "last_20ms_mm": 1000 * np.median([f["slide_last"] for f in feet])}
+
+
+if __name__ == "__main__":
+    import pandas as pd
+    for tc in FRICTION_TIMECONSTS:
+        print(f"sphere, friction reference {tc or 'as the contact'}: rise {sphere_lift(tc):.3f} mm")
+    with get_context("spawn").Pool(2) as pool:
+        df = pd.DataFrame(pool.map(one, [(tc, s, k2) for tc in FRICTION_TIMECONSTS for s, k2 in EPISODES]))
+    print(df.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
