@@ -67,7 +67,8 @@ class MujocoBody:
         floor.contype, floor.conaffinity = 1, 2
         floor.solref = self.solref
         floor.friction = [0.0, 0.005, 0.0001]
-        self._edit_spec(spec)
+        if ph.mujoco_friction_timeconst is not None:
+            self._friction_pairs(spec, ph.mujoco_friction_timeconst)
         try:
             m = self.model = spec.compile()
         except Exception as exc:
@@ -117,8 +118,18 @@ class MujocoBody:
         self.hip_pos = [tuple(m.body_pos[m.jnt_bodyid[jid[h]]]) for h in self.hips]   # in the torso frame
         self._force = np.zeros(6)
 
-    def _edit_spec(self, spec) -> None:
-        """A subclass's last change to the model before it is compiled (studies/mujoco_friction_ref.py); none here."""
+    def _friction_pairs(self, spec, timeconst: float) -> None:
+        """Each foot touches the ground through an explicit contact pair whose friction directions have their own
+        reference time constant (solreffriction), the normal keeping the contact's: a longer one weakens the lift
+        MuJoCo's contact gives a foot that begins to slide (studies/mujoco_friction_ref.py)."""
+        mj = self.mj
+        for k, g in enumerate(g for g in spec.geoms if g.type == mj.mjtGeom.mjGEOM_SPHERE):   # the four feet
+            g.name = g.name or f"foot{k}"
+            g.contype = g.conaffinity = 0     # the pair is the foot's only contact
+            pair = spec.add_pair()
+            pair.geomname1, pair.geomname2 = g.name, "ground"
+            pair.condim, pair.friction = 3, [self.friction, self.friction, 0.005, 0.0001, 0.0001]
+            pair.solref, pair.solreffriction = self.solref, [timeconst, 1.0]
 
     # -- the interface of gaitsim.body.Body ------------------------------------------------
     def total_mass(self) -> float:
@@ -181,6 +192,7 @@ class MujocoBody:
                 "ground_friction": ph.ground_friction, "foot_friction": ph.foot_friction,
                 "friction_combination": "product (as Bullet), given to the foot geom",
                 "contact_solref": list(self.solref), "contact_timeconst": ph.mujoco_contact_timeconst,
+                "friction_timeconst": ph.mujoco_friction_timeconst,   # None: the contact's
                 # MuJoCo's defaults, kept: how the contact's impedance grows with penetration, and the
                 # joint limits' own soft constraint (Bullet's limits are rigid)
                 "contact_solimp": [float(v) for v in m.geom_solimp[next(iter(self.foot_geom))]],

@@ -149,6 +149,10 @@ class PhysicsConfig(_Strict):
     mujoco_contact_timeconst: float = Field(
         0.002, gt=0, description="mujoco only: the foot contact's time constant, s (MuJoCo's solref, critically "
                                  "damped; at least 2 time steps); refused with pybullet")
+    mujoco_friction_timeconst: Optional[float] = Field(
+        None, gt=0, description="mujoco only: a time constant of the feet's friction directions of their own, s "
+                                "(MuJoCo's solreffriction on explicit foot-ground pairs; None = the contact's); a "
+                                "longer one weakens MuJoCo's lifting of sliding feet (docs/reproduction.md, gap 7)")
 
     @model_validator(mode="after")
     def _soft_contact_pair(self):
@@ -174,6 +178,12 @@ class PhysicsConfig(_Strict):
                      else ", or contact_stiffness/contact_damping for a soft Bullet contact")
             raise KeyProblem("mujoco_contact_timeconst", f"is a MuJoCo setting; engine is {self.engine}: set "
                                                          f"engine: mujoco{other}")
+        if self.engine != "mujoco" and self.mujoco_friction_timeconst is not None:
+            raise KeyProblem("mujoco_friction_timeconst", f"is a MuJoCo setting; engine is {self.engine}")
+        if (self.engine == "mujoco" and self.mujoco_friction_timeconst is not None
+                and self.mujoco_friction_timeconst < 2 * self.timestep):
+            raise KeyProblem("mujoco_friction_timeconst", f"{self.mujoco_friction_timeconst:g} s is under two time "
+                                                          f"steps ({2 * self.timestep:g} s)")
         if self.engine == "mujoco" and self.mujoco_contact_timeconst < 2 * self.timestep:
             raise KeyProblem("mujoco_contact_timeconst", f"{self.mujoco_contact_timeconst:g} s is under two time "
                                                          f"steps ({2 * self.timestep:g} s), where MuJoCo would "

@@ -5,7 +5,7 @@
 studies/sliding_contact.py shows MuJoCo lifting a sphere pulled to slide (0.9 mm at its 2 ms contact); there the
 lift falls 13-fold when the friction directions alone get a softer reference (``solreffriction`` 20 ms instead of
 the contact's 2 ms), while the sphere still slides as Coulomb friction says. Here the same change is made on the
-feet (explicit foot-ground contact pairs, the normal direction left at 2 ms) and the 1.08 m/s trot rerun, seeds 0-1
+feet (``physics.mujoco_friction_timeconst``: explicit foot-ground contact pairs, the normal direction left at 2 ms) and the 1.08 m/s trot rerun, seeds 0-1
 with k2 = 0.07 and seed 0 with k2 = 0: if the coupling is what ends the stance early, the duty factor should rise
 towards the rigid engines' 0.56 and the flight fall. Also printed: the feet's slide over the whole stance and over its
 last 20 ms (short airs filled, as ``foot_slip.py stances``), since softer friction lets a loaded foot creep.
@@ -41,39 +41,18 @@ def sphere_lift(friction_timeconst: float | None) -> float:
     return 1000 * (top - z0)
 
 
-def with_friction_ref(tc: float | None):
-    """A MujocoBody whose four feet touch the ground through explicit contact pairs whose friction directions have
-    their own reference time constant ``tc`` (s; the normal direction keeps the contact's); None: MujocoBody itself."""
-    import gaitsim.body_mujoco as bm
-    if tc is None:
-        return bm.MujocoBody
-
-    class WithFrictionRef(bm.MujocoBody):
-        def _edit_spec(self, spec):
-            mj, mu = self.mj, self.friction
-            for k, g in enumerate(g for g in spec.geoms if g.type == mj.mjtGeom.mjGEOM_SPHERE):   # the four feet
-                g.name = g.name or f"foot{k}"
-                g.contype = g.conaffinity = 0     # the pair below is the foot's only contact
-                pair = spec.add_pair()
-                pair.geomname1, pair.geomname2 = g.name, "ground"
-                pair.condim, pair.friction = 3, [mu, mu, 0.005, 0.0001, 0.0001]
-                pair.solref, pair.solreffriction = self.solref, [tc, 1.0]
-    return WithFrictionRef
-
-
 def one(job) -> dict:
     tc, seed, k2 = job
     import numpy as np
-    import gaitsim.body_mujoco as bm
     from foot_slip import stance_rows
     from gaitsim.analysis import summarize
     from gaitsim.config import load_config
     from gaitsim.episode import run_episode
     from quick import MODEL  # studies/ is the script's folder, hence on sys.path
 
-    bm.MujocoBody = with_friction_ref(tc)   # gaitsim.episode imports it from the module when the episode starts
+    pairs = [] if tc is None else [f"physics.mujoco_friction_timeconst={tc}"]
     r = run_episode(load_config(MODEL, ["duration=12", "analysis.warmup=5", "speed=1.08", f"seed={seed}",
-                                        f"feedback.k2={k2}", "physics.engine=mujoco"]))
+                                        f"feedback.k2={k2}", "physics.engine=mujoco", *pairs]))
     row = summarize(r.traces, r.attrs())
     feet = stance_rows(r.traces, r.attrs())
     return {"friction_ref_ms": "contact's (2)" if tc is None else f"{1000 * tc:g}", "seed": seed, "k2": k2,

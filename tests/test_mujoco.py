@@ -160,3 +160,13 @@ def test_a_mujoco_contact_setting_is_refused_under_bullet(tmp_path):
     with pytest.raises(ConfigError, match=r"bad.yaml.*physics.mujoco_contact_timeconst.*MuJoCo setting; engine is pybullet"):
         load_config(bad)
     assert load_config(bad, ["physics.engine=mujoco"]).physics.mujoco_contact_timeconst == 0.004
+
+
+def test_the_friction_time_constant_is_mujocos_and_at_least_two_steps(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("physics:\n  mujoco_friction_timeconst: 0.02\n")
+    with pytest.raises(ConfigError, match=r"bad.yaml.*physics.mujoco_friction_timeconst.*MuJoCo setting; engine is pybullet"):
+        load_config(bad)
+    assert load_config(bad, ["physics.engine=mujoco"]).physics.mujoco_friction_timeconst == 0.02
+    with pytest.raises(ConfigError, match=r"mujoco_friction_timeconst.*under two time steps"):
+        load_config(bad, ["physics.engine=mujoco", "physics.mujoco_friction_timeconst=0.0005"])

@@ -32,17 +32,19 @@ def test_a_sliding_sphere_is_pushed_off_the_ground_in_mujoco():
 
 def test_a_softer_friction_reference_weakens_mujocos_lift_and_keeps_the_feet_loaded():
     """studies/mujoco_friction_ref.py's intervention: the friction directions' own 20 ms reference cuts the sphere's
-    lift more than 5-fold; on the body, the pairs it puts in carry the standing weight as MuJoCo's own contacts do."""
+    lift more than 5-fold; on the body (physics.mujoco_friction_timeconst), the pairs it puts in carry the standing weight
+    as MuJoCo's own contacts do."""
     pytest.importorskip("mujoco")
     import mujoco_friction_ref as mfr
     from gaitsim.config import config_from_dict
     from tests.conftest import standing_loads
     assert mfr.sphere_lift(0.02) < 0.2 * mfr.sphere_lift(None)
     assert mfr.sphere_lift(0.002) == pytest.approx(mfr.sphere_lift(None), rel=1e-9)   # pairs alone change nothing
-    cfg = config_from_dict({"physics": {"engine": "mujoco"}})
+    from gaitsim.body_mujoco import MujocoBody
     loads = {}
     for tc in (None, 0.02):
-        with mfr.with_friction_ref(tc)(cfg) as body:
+        cfg = config_from_dict({"physics": {"engine": "mujoco", "mujoco_friction_timeconst": tc}})
+        with MujocoBody(cfg) as body:
             assert body.model.npair == (0 if tc is None else 4)
             loads[tc] = standing_loads(body, cfg)
     assert sum(loads[0.02]) == pytest.approx(sum(loads[None]), rel=0.01)
