@@ -44,8 +44,30 @@ def is_revolute(joint: str) -> bool:
     return joint == "base_pitch" or joint.endswith("_hip")
 
 
-def _required_type(joint: str) -> int:
-    return pb.JOINT_REVOLUTE if is_revolute(joint) else pb.JOINT_PRISMATIC
+def urdf_file(cfg: EpisodeConfig) -> tuple[str, Path]:
+    """The config's body as (the key that names it, its URDF path), refused with a message if it is no usable file;
+    every engine's body starts here."""
+    source = "model.geometry" if cfg.model.geometry_changes() else "model.urdf"
+    path = cfg.urdf_path()
+    if not path.is_file():
+        what = "is a folder, expected a URDF file" if path.is_dir() else "does not exist"
+        raise ConfigError(f"{source}: {path} {what}")
+    if path.stat().st_size == 0:
+        raise ConfigError(f"{source}: {path} is empty, expected a URDF file")
+    return source, path
+
+
+def check_joints(source: str, path: Path, kinds: dict[str, str]) -> None:
+    """Refuse a body whose joints (name -> 'revolute', 'prismatic' or another word, as an engine reads them) lack
+    one the controller needs or give it the wrong type: a revolute knee would run another mechanism without a word."""
+    missing = [n for n in REQUIRED_JOINTS if n not in kinds]
+    if missing:
+        raise ConfigError(f"{source}: {path}: joints {missing} missing; the controller needs {list(REQUIRED_JOINTS)}")
+    wrong = [f"{n} is {kinds[n]}" for n in REQUIRED_JOINTS
+             if kinds[n] != ("revolute" if is_revolute(n) else "prismatic")]
+    if wrong:
+        raise ConfigError(f"{source}: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
+                          "prismatic base_x, base_z and knees, revolute base_pitch and hips")
 
 
 class _captured_output:
@@ -109,9 +131,9 @@ class Body:
         self.ground = pb.createMultiBody(0, plane, physicsClientId=c)
         pb.changeDynamics(self.ground, -1, lateralFriction=ph.ground_friction, physicsClientId=c)
         # errors about the model name the key it came from (a file, or a body built from model.geometry)
-        self._source = "model.geometry" if cfg.model.geometry_changes() else "model.urdf"
         try:
-            self.robot = self._load(cfg.urdf_path())
+            self._source, path = urdf_file(cfg)
+            self.robot = self._load(path)
             self._index_joints()
             self._set_dynamics()
         except BaseException:  # a bad URDF: do not leak the physics client
@@ -120,11 +142,6 @@ class Body:
 
     # -- setup -----------------------------------------------------------------------------
     def _load(self, path: Path) -> int:
-        if not path.is_file():
-            what = "is a folder, expected a URDF file" if path.is_dir() else "does not exist"
-            raise ConfigError(f"{self._source}: {path} {what}")
-        if path.stat().st_size == 0:
-            raise ConfigError(f"{self._source}: {path} is empty, expected a URDF file")
         with _captured_output() as log:
             try:
                 robot = pb.loadURDF(str(path), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE,
@@ -140,15 +157,8 @@ class Body:
         names = {pb.getJointInfo(r, j, physicsClientId=c)[1].decode(): j
                  for j in range(pb.getNumJoints(r, physicsClientId=c))}
         path = self.cfg.urdf_path()
-        missing = [n for n in REQUIRED_JOINTS if n not in names]
-        if missing:
-            raise ConfigError(f"{self._source}: {path}: joints {missing} missing; "
-                              f"the controller needs {list(REQUIRED_JOINTS)}")
-        wrong = [f"{n} is {JOINT_TYPE_NAMES.get(t, t)}" for n in REQUIRED_JOINTS
-                 if (t := pb.getJointInfo(r, names[n], physicsClientId=c)[2]) != _required_type(n)]
-        if wrong:
-            raise ConfigError(f"{self._source}: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
-                              "prismatic base_x, base_z and knees, revolute base_pitch and hips")
+        kinds = {n: pb.getJointInfo(r, j, physicsClientId=c)[2] for n, j in names.items()}
+        check_joints(self._source, path, {n: JOINT_TYPE_NAMES.get(t, str(t)) for n, t in kinds.items()})
         self.joint = names
         self.base = [names[n] for n in BASE_JOINTS]
         self.hips = [names[f"{leg}_hip"] for leg in LEGS]

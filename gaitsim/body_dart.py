@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from gaitsim import LEGS
-from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS, height_touching_ground, is_revolute
+from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS, check_joints, height_touching_ground, urdf_file
 from gaitsim.config import ConfigError, EpisodeConfig
 from gaitsim.controller import Sensors
 
@@ -65,23 +65,12 @@ class DartBody:
         dart = self.dart = _import_dart()
         self.cfg = cfg
         ph = cfg.physics
-        source = "model.geometry" if cfg.model.geometry_changes() else "model.urdf"
-        path = cfg.urdf_path()
-        if not path.is_file():
-            raise ConfigError(f"{source}: {path} does not exist or is not a file")
+        source, path = urdf_file(cfg)
         sk = self.skeleton = dart.utils.DartLoader().parseSkeleton(str(path.resolve()))
         if sk is None:   # DART's parser has printed why on stderr
             raise ConfigError(f"{source}: {path}: DART cannot read it as a URDF")
         joints = {sk.getJoint(i).getName(): sk.getJoint(i) for i in range(sk.getNumJoints())}
-        missing = [n for n in REQUIRED_JOINTS if n not in joints]
-        if missing:
-            raise ConfigError(f"{source}: {path}: joints {missing} missing; "
-                              f"the controller needs {list(REQUIRED_JOINTS)}")
-        wrong = [f"{n} is {kind.removesuffix('Joint').lower()}" for n in REQUIRED_JOINTS
-                 if (kind := joints[n].getType()) != ("RevoluteJoint" if is_revolute(n) else "PrismaticJoint")]
-        if wrong:
-            raise ConfigError(f"{source}: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
-                              "prismatic base_x, base_z and knees, revolute base_pitch and hips")
+        check_joints(source, path, {n: j.getType().removesuffix("Joint").lower() for n, j in joints.items()})
         self.hips = [f"{leg}_hip" for leg in LEGS]
         self.knees = [f"{leg}_knee" for leg in LEGS]
         for n in self.hips + self.knees:   # Bullet enforces the URDF's limits; DART only when asked

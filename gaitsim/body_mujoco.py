@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from gaitsim import LEGS
-from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS, height_touching_ground, is_revolute
+from gaitsim.body import EXPECTED_MASS, REQUIRED_JOINTS, check_joints, height_touching_ground, urdf_file
 from gaitsim.config import ConfigError, EpisodeConfig
 from gaitsim.controller import Sensors
 
@@ -44,10 +44,7 @@ class MujocoBody:
         mj = self.mj = _import_mujoco()
         self.cfg = cfg
         ph = cfg.physics
-        source = "model.geometry" if cfg.model.geometry_changes() else "model.urdf"
-        path = cfg.urdf_path()
-        if not path.is_file():
-            raise ConfigError(f"{source}: {path} does not exist or is not a file")
+        source, path = urdf_file(cfg)
         try:
             spec = mj.MjSpec.from_string(path.read_text())
         except Exception as exc:  # MuJoCo's parser names the line
@@ -75,19 +72,10 @@ class MujocoBody:
             raise ConfigError(f"{source}: {path}: MuJoCo cannot compile it: {exc}") from None
         self.data = mj.MjData(m)
         jid = {mj.mj_id2name(m, mj.mjtObj.mjOBJ_JOINT, j): j for j in range(m.njnt)}
-        missing = [n for n in REQUIRED_JOINTS if n not in jid]
-        if missing:
-            raise ConfigError(f"{source}: {path}: joints {missing} missing; "
-                              f"the controller needs {list(REQUIRED_JOINTS)}")
         # the same check as Body's: a revolute knee would run another mechanism without a word
-        hinge, slide = mj.mjtJoint.mjJNT_HINGE, mj.mjtJoint.mjJNT_SLIDE
-        names = {hinge: "revolute", slide: "prismatic", mj.mjtJoint.mjJNT_BALL: "spherical",
-                 mj.mjtJoint.mjJNT_FREE: "free"}
-        wrong = [f"{n} is {names.get(t, t)}" for n in REQUIRED_JOINTS
-                 if (t := m.jnt_type[jid[n]]) != (hinge if is_revolute(n) else slide)]
-        if wrong:
-            raise ConfigError(f"{source}: {path}: wrong joint types ({', '.join(wrong)}); the controller needs "
-                              "prismatic base_x, base_z and knees, revolute base_pitch and hips")
+        names = {mj.mjtJoint.mjJNT_HINGE: "revolute", mj.mjtJoint.mjJNT_SLIDE: "prismatic",
+                 mj.mjtJoint.mjJNT_BALL: "spherical", mj.mjtJoint.mjJNT_FREE: "free"}
+        check_joints(source, path, {n: names.get(m.jnt_type[j], str(m.jnt_type[j])) for n, j in jid.items()})
         self.knee_joint = jid["LF_knee"]   # one knee's joint limit settings, for physics_settings
         self.qpos = {n: int(m.jnt_qposadr[jid[n]]) for n in REQUIRED_JOINTS}
         self.dof = {n: int(m.jnt_dofadr[jid[n]]) for n in REQUIRED_JOINTS}
