@@ -78,8 +78,8 @@ class DartBody:
         self.dof = {n: int(joints[n].getIndexInSkeleton(0)) for n in REQUIRED_JOINTS}
         self.friction = ph.ground_friction * ph.foot_friction   # Bullet's product (see the module's docstring)
         self.foot_shape = {}   # collision shape name -> leg index
-        for i, leg in enumerate(LEGS):
-            foot = _foot_body(joints[f"{leg}_knee"])
+        feet = [_foot_body(joints[f"{leg}_knee"]) for leg in LEGS]
+        for i, (leg, foot) in enumerate(zip(LEGS, feet)):
             shapes = [foot.getShapeNode(k) for k in range(foot.getNumShapeNodes())
                       if foot.getShapeNode(k).getCollisionAspect() is not None]
             if len(shapes) != 1 or shapes[0].getShape().getType() != "SphereShape":
@@ -96,7 +96,7 @@ class DartBody:
         # hip-to-foot-centre length at knee slider 0, and the hips' places in the torso frame
         sk.setPositions(np.zeros(sk.getNumDofs()))
         hip = joints["LF_hip"].getChildBodyNode().getWorldTransform().translation()
-        foot = _foot_body(joints["LF_knee"]).getWorldTransform().translation()
+        foot = feet[LEGS.index("LF")].getWorldTransform().translation()
         self.min_leg_length = float(np.linalg.norm(hip - foot))
         self.hip_pos = [tuple(float(v) for v in joints[h].getTransformFromParentBodyNode().translation())
                         for h in self.hips]

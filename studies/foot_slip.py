@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from gaitsim.analysis.footfalls import stance
-from gaitsim.analysis.kinematics import contact_runs, foot_positions, foot_slides, leg_angles, skeleton_of
+from gaitsim.analysis.kinematics import contact_runs, foot_slides, skeleton_of, slide_coordinate
 from gaitsim.record import read_episode
 from gaitsim.report import set_probes_apart
 from quick import job_row  # studies/ is the script's folder, hence on sys.path
@@ -63,8 +63,7 @@ def stance_rows(traces: dict, attrs: dict) -> list[dict]:
     the foot's forward movement over it and over its last LAST s, and the part of the latter made with no contact."""
     t, raw = traces["time"], traces["legs/contact"].astype(bool)
     filled = stance(raw, t)
-    sk = skeleton_of(attrs)
-    rolled = foot_positions(traces, sk)[..., 0] + sk.foot_radius * leg_angles(traces)
+    rolled = slide_coordinate(traces, skeleton_of(attrs))
     n_last = max(1, int(round(LAST / (t[1] - t[0]))))
     rows = []
     for j in range(raw.shape[1]):

@@ -20,8 +20,7 @@ EPISODES = [(0, 0.07), (1, 0.07), (0, 0.0)]   # (seed, k2)
 
 def sphere_lift(friction_timeconst: float | None) -> float:
     """The sphere of sliding_contact.py (2 ms contact), its rise in mm with the friction's own reference."""
-    import mujoco
-    from sliding_contact import MASS, MU, PULL, RADIUS, SETTLE, STEP, STEPS
+    from sliding_contact import MASS, MU, RADIUS, STEP, mujoco_pull
     extra = f'solreffriction="{friction_timeconst} 1"' if friction_timeconst else ""
     xml = (f'<mujoco><option timestep="{STEP}" cone="elliptic" solver="Newton" iterations="50"/><worldbody>'
            '<geom name="g" type="plane" size="0 0 1" contype="0" conaffinity="0"/>'
@@ -29,16 +28,8 @@ def sphere_lift(friction_timeconst: float | None) -> float:
            f'<geom name="s" type="sphere" size="{RADIUS}" mass="{MASS}" contype="0" conaffinity="0"/></body>'
            f'</worldbody><contact><pair geom1="s" geom2="g" condim="3" friction="{MU} {MU} 0.005 0.0001 0.0001" '
            f'solref="0.002 1" {extra}/></contact></mujoco>')
-    m = mujoco.MjModel.from_xml_string(xml)
-    d = mujoco.MjData(m)
-    for _ in range(SETTLE):
-        mujoco.mj_step(m, d)
-    z0, top = d.qpos[1], d.qpos[1]
-    for _ in range(STEPS):
-        d.qfrc_applied[0] = PULL
-        mujoco.mj_step(m, d)
-        top = max(top, d.qpos[1])
-    return 1000 * (top - z0)
+    z, _, _, z0, _ = mujoco_pull(xml)
+    return 1000 * (max(z0, *z) - z0)
 
 
 def one(job) -> dict:

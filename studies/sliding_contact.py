@@ -27,14 +27,10 @@ def _row(engine: str, setting: str, z, vz, x, z0, x0) -> dict:
             "up_speed_max": max(vz), "slid_mm": 1000 * (x[-1] - x0)}
 
 
-def mujoco_sphere(timeconst: float, cone: str = "elliptic", extra: str = "") -> dict:
+def mujoco_pull(xml: str) -> tuple[list, list, list, float, float]:
+    """A MuJoCo model of the sphere (x and z slides), settled and then pulled: z, z speed and x per step, and the
+    resting z and x."""
     import mujoco
-    contact = f'solref="{timeconst} 1"'
-    xml = (f'<mujoco><option timestep="{STEP}" cone="{cone}" solver="Newton" iterations="50" {extra}/><worldbody>'
-           f'<geom type="plane" size="0 0 1" friction="0 0.005 0.0001" {contact}/>'
-           f'<body pos="0 0 {RADIUS}"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 0 1"/>'
-           f'<geom type="sphere" size="{RADIUS}" mass="{MASS}" friction="{MU} 0.005 0.0001" {contact}/></body>'
-           '</worldbody></mujoco>')
     m = mujoco.MjModel.from_xml_string(xml)
     d = mujoco.MjData(m)
     for _ in range(SETTLE):
@@ -44,7 +40,17 @@ def mujoco_sphere(timeconst: float, cone: str = "elliptic", extra: str = "") -> 
         d.qfrc_applied[0] = PULL
         mujoco.mj_step(m, d)
         z.append(d.qpos[1]), vz.append(d.qvel[1]), x.append(d.qpos[0])
-    return _row("MuJoCo", f"{timeconst * 1000:g} ms, {cone}{', ' + extra if extra else ''}", z, vz, x, z0, x0)
+    return z, vz, x, z0, x0
+
+
+def mujoco_sphere(timeconst: float, cone: str = "elliptic", extra: str = "") -> dict:
+    contact = f'solref="{timeconst} 1"'
+    xml = (f'<mujoco><option timestep="{STEP}" cone="{cone}" solver="Newton" iterations="50" {extra}/><worldbody>'
+           f'<geom type="plane" size="0 0 1" friction="0 0.005 0.0001" {contact}/>'
+           f'<body pos="0 0 {RADIUS}"><joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 0 1"/>'
+           f'<geom type="sphere" size="{RADIUS}" mass="{MASS}" friction="{MU} 0.005 0.0001" {contact}/></body>'
+           '</worldbody></mujoco>')
+    return _row("MuJoCo", f"{timeconst * 1000:g} ms, {cone}{', ' + extra if extra else ''}", *mujoco_pull(xml))
 
 
 def bullet_sphere(stiffness: float | None = None, damping: float | None = None) -> dict:

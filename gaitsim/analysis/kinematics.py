@@ -106,11 +106,17 @@ def contact_runs(contact: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)))
 
 
+def slide_coordinate(traces: dict, sk: Skeleton) -> np.ndarray:
+    """Each foot's world x less its rolling, T x 4: a foot that rolls without sliding keeps this constant (its
+    centre moves by -radius x the leg's world rotation), so its change is the slide."""
+    return foot_positions(traces, sk)[..., 0] + sk.foot_radius * leg_angles(traces)
+
+
 def foot_slides(traces: dict, sk: Skeleton, t_from: float = 0.0, min_rows: int = 10) -> list[dict]:
     """Each contact of each foot from ``t_from`` (at least ``min_rows`` rows): leg index, start time,
     duration, and how far the foot slid over it (m, + forward), in all and over its last 20%."""
     time, contact = traces["time"], traces["legs/contact"].astype(bool)
-    rolled = foot_positions(traces, sk)[..., 0] + sk.foot_radius * leg_angles(traces)
+    rolled = slide_coordinate(traces, sk)
     out = []
     for j in range(contact.shape[1]):
         for a, b in contact_runs(contact[:, j]):
