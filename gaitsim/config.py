@@ -74,6 +74,11 @@ class FeedbackConfig(_Strict):
     theta0: float = Field(-0.262, description="hip reference angle of the hip feedback, rad")
     hip_reference: Literal["torso", "vertical"] = Field("torso", description="hip angle fed back: joint angle (torso) or leg angle from the vertical")
     load_filter_tau: float = Field(0.0, ge=0, description="first-order low-pass of the foot load, s (0 = raw)")
+    load_noise: float = Field(0.0, ge=0, description="standard deviation of zero-mean Gaussian noise added to each "
+                              "foot's load before the feedback (a tactile sensor's noise), N; drawn from the seed "
+                              "(gaitsim.sensor_noise); 0 = the exact contact force")
+    load_noise_tau: float = Field(0.01, ge=0, description="correlation time of that noise (Ornstein-Uhlenbeck), s "
+                                  "(0 = white at the physics step)")
 
 
 class SpeedPoint(_Strict):

@@ -14,6 +14,7 @@ from gaitsim.body import Body
 from gaitsim.config import EpisodeConfig, SpeedRamp
 from gaitsim.controller import control_params, control_step, initial_controller_state
 from gaitsim.record import TraceBuffer, write_episode
+from gaitsim.sensor_noise import load_noise_for
 
 
 URDF_TEXT_LIMIT = 48_000  # bytes: an HDF5 attribute in the default (compact) layout holds at most 64 KiB
@@ -108,6 +109,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         height = ini.height or body.standing_height(st_len, ini.hip, ini.pitch)
         body.reset(height, ini.pitch, cfg.speed_at(0.0) if ini.vx is None else ini.vx, ini.hip + ini.pitch, st_len)
         state = initial_controller_state(cfg)
+        noise = load_noise_for(cfg)   # None unless feedback.load_noise > 0
         params = control_params(cfg, cfg.speed_at(0.0))
         status, reason, t = "ok", "", 0.0
         n_acc, load_acc, fed_acc = 0, (0.0,) * 4, (0.0,) * 4   # steps and load sums since the last sample
@@ -129,7 +131,9 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
                           if sen.z < term.min_height else
                           f"|pitch| {abs(sen.pitch):.4g} rad > termination.max_pitch {term.max_pitch:.4g} rad")
                 break
-            state, cmd = control_step(state, sen, params, dt)
+            # the CPG gets the loads as the sensors read them; the record keeps the physical force
+            fed = sen if noise is None else sen._replace(load=noise.add(sen.load))
+            state, cmd = control_step(state, fed, params, dt)
             # the loads are recorded as means over the steps since the last sample: a rigid landing's
             # 1-2 ms spike, sampled at one step in four, aliases (the mean load off by up to 17%: docs/hdf5.md)
             n_acc += 1

@@ -27,8 +27,8 @@ TRACES = {
     "body/speed_target": (False, "f8", "m/s", "target speed selecting the speed parameters"),
     "legs/load": (True, "f8", "N", "foot load: sum of foot-ground contact normal forces (raw), "
                   "mean over the physics steps since the previous sample"),
-    "legs/load_feedback": (True, "f8", "N", "foot load as fed to the CPG (after the optional low-pass), "
-                           "mean over the physics steps since the previous sample"),
+    "legs/load_feedback": (True, "f8", "N", "foot load as fed to the CPG (with the optional sensor noise, "
+                           "after the optional low-pass), mean over the physics steps since the previous sample"),
     "legs/contact": (True, "?", "", "foot touches the ground"),
     "legs/swing": (True, "?", "", "CPG phase: swing while the flexor output y_f > 0"),
     "legs/hip_angle": (True, "f8", "rad", "hip joint angle relative to the torso, positive = leg forward"),
