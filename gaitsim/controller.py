@@ -68,28 +68,52 @@ class ControlParams(NamedTuple):
     st_len_kd: float
 
 
-def speed_parameters(cfg: EpisodeConfig, speed: float) -> dict[str, float]:
-    """The seven speed parameters at ``speed``: those the speed_map gives, linear in speed between
-    its points (held beyond its ends); the rest from the ``cpg`` and ``pd`` sections."""
-    out = {k: attrgetter(key)(cfg) for k, key in SHADOWED_KEY.items()}   # the cpg/pd value of each
-    pts = cfg.speed_map
-    if not pts:
-        return out
-    keys = pts[0].given()
-    if speed <= pts[0].speed:
-        out.update({k: getattr(pts[0], k) for k in keys})
-        return out
-    for lo, hi in zip(pts, pts[1:]):
-        if speed <= hi.speed:
-            f = (speed - lo.speed) / (hi.speed - lo.speed)
-            out.update({k: (1 - f) * getattr(lo, k) + f * getattr(hi, k) for k in keys})
+# ControlParams field <- speed parameter (gaitsim.config.SPEED_PARAMETERS): the fields that vary with speed
+SPEED_FIELDS = {"s": "s", "tr": "tr", "st_hip": "stance_hip_target", "st_hip_kp": "stance_hip_kp",
+                "st_len_kp": "stance_length_kp", "sw_len": "swing_length_target", "sw_len_kp": "swing_length_kp"}
+
+
+class SpeedPath:
+    """The control parameters of one config as a function of the target speed, its fixed parts
+    worked out once: an episode whose speed varies (the start-up blend, a ramp) asks at every physics
+    step. The same arithmetic as written out in ``speed_parameters``, so the same numbers bit for bit."""
+
+    def __init__(self, cfg: EpisodeConfig):
+        self.fixed = {k: attrgetter(key)(cfg) for k, key in SHADOWED_KEY.items()}  # the cpg/pd value of each
+        pts = cfg.speed_map
+        self.keys = pts[0].given() if pts else ()
+        self.points = [(p.speed, {k: getattr(p, k) for k in self.keys}) for p in pts]
+        self.base = _control_params(cfg, self.fixed)
+
+    def parameters(self, speed: float) -> dict[str, float]:
+        """The seven speed parameters at ``speed``: those the speed_map gives, linear in speed between
+        its points (held beyond its ends); the rest from the ``cpg`` and ``pd`` sections."""
+        out = dict(self.fixed)
+        pts = self.points
+        if not pts:
             return out
-    out.update({k: getattr(pts[-1], k) for k in keys})
-    return out
+        if speed <= pts[0][0]:
+            out.update(pts[0][1])
+            return out
+        for (v_lo, lo), (v_hi, hi) in zip(pts, pts[1:]):
+            if speed <= v_hi:
+                f = (speed - v_lo) / (v_hi - v_lo)
+                out.update({k: (1 - f) * lo[k] + f * hi[k] for k in self.keys})
+                return out
+        out.update(pts[-1][1])
+        return out
+
+    def __call__(self, speed: float) -> ControlParams:
+        sp = self.parameters(speed)
+        return self.base._replace(**{field: sp[key] for field, key in SPEED_FIELDS.items()})
 
 
-def control_params(cfg: EpisodeConfig, speed: float) -> ControlParams:
-    sp = speed_parameters(cfg, speed)
+def speed_parameters(cfg: EpisodeConfig, speed: float) -> dict[str, float]:
+    """The seven speed parameters at ``speed`` (``SpeedPath.parameters``)."""
+    return SpeedPath(cfg).parameters(speed)
+
+
+def _control_params(cfg: EpisodeConfig, sp: dict[str, float]) -> ControlParams:
     c, fb, sw, st = cfg.cpg, cfg.feedback, cfg.pd.swing, cfg.pd.stance
     dt, tau = cfg.physics.timestep, fb.load_filter_tau
     return ControlParams(
@@ -102,6 +126,10 @@ def control_params(cfg: EpisodeConfig, speed: float) -> ControlParams:
         st_hip=sp["stance_hip_target"], st_hip_kp=sp["stance_hip_kp"], st_hip_kd=st.hip_kd,
         st_len=st.length_target, st_len_kp=sp["stance_length_kp"], st_len_kd=st.length_kd,
     )
+
+
+def control_params(cfg: EpisodeConfig, speed: float) -> ControlParams:
+    return SpeedPath(cfg)(speed)
 
 
 def initial_controller_state(cfg: EpisodeConfig) -> ControllerState:

@@ -12,7 +12,7 @@ import numpy as np
 import gaitsim
 from gaitsim.body import Body
 from gaitsim.config import EpisodeConfig, SpeedRamp
-from gaitsim.controller import control_params, control_step, initial_controller_state
+from gaitsim.controller import SpeedPath, control_step, initial_controller_state
 from gaitsim.record import TraceBuffer, write_episode
 from gaitsim.sensor_noise import load_noise_for
 
@@ -75,6 +75,8 @@ def _nonfinite(sen) -> str:
     """Which sensed quantities are NaN or infinite (the 'diverged' reason)."""
     bad = [name for name in ("x", "z", "pitch", "vx", "hip", "length", "load")
            if not _finite(*(getattr(sen, name) if isinstance(getattr(sen, name), tuple) else (getattr(sen, name),)))]
+    if not bad:
+        return "state beyond floating point range (sum of the sensed values overflows)"
     return ("non-finite contact force (load)" if bad == ["load"] else f"non-finite state ({', '.join(bad)})")
 
 
@@ -110,7 +112,8 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         body.reset(height, ini.pitch, cfg.speed_at(0.0) if ini.vx is None else ini.vx, ini.hip + ini.pitch, st_len)
         state = initial_controller_state(cfg)
         noise = load_noise_for(cfg)   # None unless feedback.load_noise > 0
-        params = control_params(cfg, cfg.speed_at(0.0))
+        path = SpeedPath(cfg)
+        params = path(cfg.speed_at(0.0))
         status, reason, t = "ok", "", 0.0
         n_acc, load_acc, fed_acc = 0, (0.0,) * 4, (0.0,) * 4   # steps and load sums since the last sample
         t0 = time.perf_counter()
@@ -118,11 +121,12 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         for step in range(n_steps):
             t = step * dt
             if varies and t <= t_fixed + dt:
-                params = control_params(cfg, cfg.speed_at(t))
+                params = path(cfg.speed_at(t))
             if step == kick_step:
                 body.kick_pitch_rate(kick.pitch_rate)
             sen = body.sense()
-            if not _finite(sen.x, sen.z, sen.pitch, sen.vx, *sen.hip, *sen.length, *sen.load):
+            # one sum, not finite when any term is not (NaN and inf propagate) or the state is beyond 1e308
+            if not math.isfinite(sen.x + sen.z + sen.pitch + sen.vx + sum(sen.hip) + sum(sen.length) + sum(sen.load)):
                 status, reason = "diverged", _nonfinite(sen)
                 break
             if sen.z < term.min_height or abs(sen.pitch) > term.max_pitch:
