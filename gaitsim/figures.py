@@ -41,9 +41,9 @@ def _footfalls(ax, t, contact, t0, t1):
         c = contact[sel, j]
         tt = t[sel]
         edges = np.flatnonzero(np.diff(np.r_[0, c.astype(int), 0]))
-        for a, b in zip(edges[::2], edges[1::2]):
-            ax.broken_barh([(tt[a], tt[min(b, len(tt) - 1)] - tt[a])], (len(ROW_ORDER) - 1 - row - 0.4, 0.8),
-                           color=LEG_COLOURS[leg])
+        bars = [(tt[a], tt[min(b, len(tt) - 1)] - tt[a]) for a, b in zip(edges[::2], edges[1::2])]
+        if bars:   # one collection per foot: a ramp has thousands of stances
+            ax.broken_barh(bars, (len(ROW_ORDER) - 1 - row - 0.4, 0.8), color=LEG_COLOURS[leg])
     flight = ~contact[sel].any(axis=1)
     if flight.any():
         ax.fill_between(t[sel], -0.5, len(ROW_ORDER) - 0.5, where=flight, color="0.85", step="mid", lw=0)

@@ -126,6 +126,14 @@ class EpisodeFileError(ValueError):
     """A file that is not a readable gaitsim episode."""
 
 
+def stored_config(attrs: dict) -> dict:
+    """The resolved config an episode file stores (its ``config`` attribute), parsed. With libyaml's
+    parser where PyYAML has it: the same dict, about ten times faster (a report reads every file's
+    config twice; with the pure-Python parser that was a third of a 258-episode report's time)."""
+    import yaml
+    return yaml.load(attrs["config"], Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
 def read_episode(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:
     """(traces, attrs) of an episode file; EpisodeFileError if it is corrupt or foreign."""
     path = Path(path)

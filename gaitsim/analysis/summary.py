@@ -6,21 +6,20 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, circular_mean, episode_footfalls, stance
 from gaitsim.analysis.gaits import episode_gait, strides
 from gaitsim.analysis.tilt import stance_differences, stride_tilts
 from gaitsim.config import AnalysisConfig
-from gaitsim.record import read_episode
+from gaitsim.record import read_episode, stored_config
 
 
 def _analysis_config(attrs: dict) -> AnalysisConfig:
     """The analysis settings stored with an episode; the defaults, with a warning, for a file whose
     stored settings do not validate (a file from another config version)."""
     try:
-        return AnalysisConfig.model_validate(yaml.safe_load(attrs["config"]).get("analysis", {}))
+        return AnalysisConfig.model_validate(stored_config(attrs).get("analysis", {}))
     except Exception as e:
         warnings.warn(f"episode {attrs.get('name', '?')}: its stored analysis settings do not validate "
                       f"({type(e).__name__}: {str(e).splitlines()[0]}); classified with the defaults", stacklevel=2)
@@ -30,7 +29,7 @@ def _analysis_config(attrs: dict) -> AnalysisConfig:
 def episode_params(attrs: dict) -> dict:
     """The setting an episode file was run at, from its stored config: k2, whether it is a ramp
     (and which), the constant-speed target, seed, initial pitch, push and pitch damper."""
-    cfg = yaml.safe_load(attrs["config"])
+    cfg = stored_config(attrs)
     speed = cfg["speed"]
     ramp = isinstance(speed, dict)
     return {"k2": float(cfg["feedback"]["k2"]), "ramp": ramp,
@@ -52,8 +51,8 @@ def stride_harmonics(time: np.ndarray, pitch: np.ndarray, strides_: list) -> np.
     modulus is the amplitude in rad."""
     rows = []
     for s in strides_:
-        sel = (time >= s.start) & (time < s.start + s.period)
-        if sel.sum() < 8:
+        sel = slice(*np.searchsorted(time, (s.start, s.start + s.period)))   # [start, start + period)
+        if sel.stop - sel.start < 8:
             continue
         ph = 2 * np.pi * (time[sel] - s.start) / s.period
         x = pitch[sel] - pitch[sel].mean()
@@ -210,7 +209,7 @@ def gait_timeline(traces: dict, attrs: dict, analysis: AnalysisConfig | None = N
     time = traces["time"]
     onsets = swing_onsets(traces)
     try:
-        t_from = float(yaml.safe_load(attrs["config"])["initial"].get("startup", 0.0))
+        t_from = float(stored_config(attrs)["initial"].get("startup", 0.0))
     except Exception:
         t_from = 0.0
     out = []

@@ -53,10 +53,11 @@ def stride_tilts(traces: dict, strides_: list, late: float, threshold: float) ->
             p = dl = np.nan
             if w is not None:
                 t0, t1 = w
-                sel = (time >= t1 - late * (t1 - t0)) & (time < t1)
-                if sel.any():
-                    p = float(pitch[sel].mean())
-                    dl = float((load[sel, fore] - load[sel, hind]).mean())
+                # the samples in [t1 - late (t1 - t0), t1): a slice of the sorted time, not a mask of all of it
+                i0, i1 = np.searchsorted(time, (t1 - late * (t1 - t0), t1))
+                if i1 > i0:
+                    p = float(pitch[i0:i1].mean())
+                    dl = float((load[i0:i1, fore] - load[i0:i1, hind]).mean())
             row[name] = (tilt_state(p, threshold), p, dl)
         a, b = row["pair1"], row["pair2"]
         out.append((a[0], b[0], a[1], b[1], a[2], b[2]))
