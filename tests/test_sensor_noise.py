@@ -65,3 +65,13 @@ def test_without_noise_the_cpg_gets_the_physical_force():
 def test_a_negative_deviation_is_refused_by_name():
     with pytest.raises(ConfigError, match="feedback.load_noise"):
         load_config(CFG, ["feedback.load_noise=-1"])
+
+
+def test_without_load_feedback_the_noise_changes_nothing():
+    """-k2 x (load + noise) is 0 at k2 = 0: the noise reaches the body only through eq. (1)
+    (the main job's k2 = 0 half repeats bit for bit with 2 N of noise, docs/reproduction.md)."""
+    quiet = _episode("feedback.k2=0")
+    noisy = _episode("feedback.k2=0", "feedback.load_noise=3")
+    for key in ("body/pitch", "body/x", "cpg/flexor", "legs/load"):
+        assert np.array_equal(quiet[key], noisy[key]), key
+    assert not np.array_equal(noisy["legs/load_feedback"], noisy["legs/load"])   # the CPG did get noise
