@@ -3,10 +3,9 @@
 The main job run again with zero-mean noise on every foot's load sensor (gaitsim.sensor_noise; the
 CPG gets the noisy load, the record keeps the physical force), nothing else changed:
 
-    gaitsim sweep configs/paper.yaml --set feedback.load_noise=1 --out results/paper_noise1
-    gaitsim sweep configs/paper.yaml --set feedback.load_noise=3 --out results/paper_noise3
-    python studies/load_noise.py results/paper results/paper_noise1 results/paper_noise3
-    python studies/scorecard.py results/paper results/paper_noise1 results/paper_noise3
+    gaitsim sweep configs/paper.yaml --set feedback.load_noise=0.5 --out results/paper_noise0.5   # and 1, 2
+    python studies/load_noise.py results/paper results/paper_noise0.5 results/paper_noise1 results/paper_noise2
+    python studies/scorecard.py results/paper results/paper_noise0.5 results/paper_noise1 results/paper_noise2
 
 This script sets each folder's constant-speed episodes beside the first folder's, episode by episode
 (the same speed target, k2, seed, initial pitch and push): how many keep their gait, and which change to
