@@ -76,7 +76,7 @@ SPEED_FIELDS = {"s": "s", "tr": "tr", "st_hip": "stance_hip_target", "st_hip_kp"
 class SpeedPath:
     """The control parameters of one config as a function of the target speed, its fixed parts
     worked out once: an episode whose speed varies (the start-up blend, a ramp) asks at every physics
-    step. The same arithmetic as written out in ``speed_parameters``, so the same numbers bit for bit."""
+    step. The interpolation's arithmetic is the one the per-call version had, so the traces are the same bit for bit."""
 
     def __init__(self, cfg: EpisodeConfig):
         self.fixed = {k: attrgetter(key)(cfg) for k, key in SHADOWED_KEY.items()}  # the cpg/pd value of each
