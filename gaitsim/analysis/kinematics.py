@@ -66,10 +66,9 @@ def skeleton_of(attrs: dict) -> Skeleton:
     if not text and "config" not in attrs:
         raise BodyShapeError("the episode names no body (neither urdf_text nor config)")
     if not text:
-        import yaml
-
         from gaitsim.config import config_from_dict
-        cfg = config_from_dict(yaml.safe_load(attrs["config"]), source="the file's config")
+        from gaitsim.record import stored_config
+        cfg = config_from_dict(stored_config(attrs), source="the file's config")
         text = cfg.urdf_path().read_text()
     return skeleton_from_urdf(text)
 
