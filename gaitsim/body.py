@@ -235,21 +235,24 @@ class Body:
         return height_touching_ground(hips, self.foot_radius, leg_length, leg_angle, pitch)
 
     def sense(self) -> Sensors:
+        # called once per physics step: unpacked by name rather than looped (the same values)
         c, r = self.client, self.robot
-        js = pb.getJointStates(r, self.sensed, physicsClientId=c)
+        bx, bz, bp, h0, h1, h2, h3, n0, n1, n2, n3 = pb.getJointStates(r, self.sensed, physicsClientId=c)
         load = [0.0, 0.0, 0.0, 0.0]
+        leg_of = self.foot_leg
         for pt in pb.getContactPoints(bodyA=r, bodyB=self.ground, physicsClientId=c):
-            i = self.foot_leg.get(pt[3])
+            i = leg_of.get(pt[3])
             if i is not None:
                 load[i] += pt[9]
+        f0, f1, f2, f3 = load
         m = self.min_leg_length
         return Sensors(
-            x=js[0][0], z=js[1][0], pitch=js[2][0], vx=js[0][1], pitch_rate=js[2][1],
-            hip=(js[3][0], js[4][0], js[5][0], js[6][0]),
-            hip_rate=(js[3][1], js[4][1], js[5][1], js[6][1]),
-            length=(js[7][0] + m, js[8][0] + m, js[9][0] + m, js[10][0] + m),
-            length_rate=(js[7][1], js[8][1], js[9][1], js[10][1]),
-            load=tuple(load), contact=tuple(f > 0.0 for f in load),
+            x=bx[0], z=bz[0], pitch=bp[0], vx=bx[1], pitch_rate=bp[1],
+            hip=(h0[0], h1[0], h2[0], h3[0]),
+            hip_rate=(h0[1], h1[1], h2[1], h3[1]),
+            length=(n0[0] + m, n1[0] + m, n2[0] + m, n3[0] + m),
+            length_rate=(n0[1], n1[1], n2[1], n3[1]),
+            load=(f0, f1, f2, f3), contact=(f0 > 0.0, f1 > 0.0, f2 > 0.0, f3 > 0.0),
         )
 
     def actuate(self, hip_torque, knee_force, push: float = 0.0, pitch_torque: float = 0.0) -> None:

@@ -138,29 +138,35 @@ def initial_controller_state(cfg: EpisodeConfig) -> ControllerState:
 
 def control_step(state: ControllerState, sen: Sensors, p: ControlParams, dt: float
                  ) -> tuple[ControllerState, Command]:
-    """Feedback into the CPG, one CPG step, then PD by the new phase of each leg."""
+    """Feedback into the CPG, one CPG step, then PD by the new phase of each leg.
+
+    Runs once per physics step, so it is written for speed (comprehensions over the legs, no
+    per-leg appends); the arithmetic, term by term, is that of the plain per-leg loop
+    (tests/test_controller.py keeps the two equal bit for bit)."""
     al = p.load_alpha
-    load = tuple(f + al * (l - f) for f, l in zip(state.load_filtered, sen.load))
-    feed_e, feed_f = [], []
-    for i in range(4):
-        theta = sen.hip[i] - sen.pitch if p.hip_vertical else sen.hip[i]
-        hip_fb = p.k1 * (theta - p.theta0)
-        feed_e.append(hip_fb)
-        feed_f.append(-hip_fb - p.k2 * load[i])  # eq. (1): negative load feedback to the flexor
+    f0, f1, f2, f3 = state.load_filtered
+    l0, l1, l2, l3 = sen.load
+    load = (f0 + al * (l0 - f0), f1 + al * (l1 - f1), f2 + al * (l2 - f2), f3 + al * (l3 - f3))
+    k1, k2, theta0 = p.k1, p.k2, p.theta0
+    if p.hip_vertical:   # leg angle from the vertical: hip joint angle minus the nose-down pitch
+        pitch = sen.pitch
+        feed_e = [k1 * (h - pitch - theta0) for h in sen.hip]
+    else:
+        feed_e = [k1 * (h - theta0) for h in sen.hip]
+    feed_f = [-e - k2 * f for e, f in zip(feed_e, load)]   # eq. (1): negative load feedback to the flexor
     cpg = cpg_step(state.cpg, p.weights, p.s, p.tr, feed_e, feed_f, dt)
-    torques, forces, swing = [], [], []
-    for i in range(4):
-        sw = cpg.uf[i] > 0.0
-        hip, hip_rate = sen.hip[i], sen.hip_rate[i]
-        if p.pd_vertical:  # leg angle from the vertical (hip joint angle minus the nose-down pitch)
-            hip, hip_rate = hip - sen.pitch, hip_rate - sen.pitch_rate
+    hip, hip_rate = sen.hip, sen.hip_rate
+    if p.pd_vertical:  # servo the leg angle from the vertical (hip joint angle minus the nose-down pitch)
+        pitch, pitch_rate = sen.pitch, sen.pitch_rate
+        hip = [h - pitch for h in hip]
+        hip_rate = [r - pitch_rate for r in hip_rate]
+    swing = tuple(u > 0.0 for u in cpg.uf)
+    torques, forces = [], []
+    for sw, h, hr, n, nr in zip(swing, hip, hip_rate, sen.length, sen.length_rate):
         if sw:
-            tq = p.sw_hip_kp * (p.sw_hip - hip) - p.sw_hip_kd * hip_rate
-            fk = p.sw_len_kp * (p.sw_len - sen.length[i]) - p.sw_len_kd * sen.length_rate[i]
+            torques.append(p.sw_hip_kp * (p.sw_hip - h) - p.sw_hip_kd * hr)
+            forces.append(p.sw_len_kp * (p.sw_len - n) - p.sw_len_kd * nr)
         else:
-            tq = p.st_hip_kp * (p.st_hip - hip) - p.st_hip_kd * hip_rate
-            fk = p.st_len_kp * (p.st_len - sen.length[i]) - p.st_len_kd * sen.length_rate[i]
-        torques.append(tq)
-        forces.append(fk)
-        swing.append(sw)
-    return ControllerState(cpg, load), Command(tuple(torques), tuple(forces), tuple(swing))
+            torques.append(p.st_hip_kp * (p.st_hip - h) - p.st_hip_kd * hr)
+            forces.append(p.st_len_kp * (p.st_len - n) - p.st_len_kd * nr)
+    return ControllerState(cpg, load), Command(tuple(torques), tuple(forces), swing)

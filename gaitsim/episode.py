@@ -96,14 +96,15 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
     dt = cfg.physics.timestep
     n_steps = int(round(cfg.duration / dt))
     every = max(1, int(1.0 / (cfg.physics.record_rate * dt)))
-    buf = TraceBuffer(n_steps // every + 2)
-    d = buf.data
+    buf = TraceBuffer()
+    sample = buf.rows.append
     term = cfg.termination
     varies = cfg.speed_varies
     ramp = isinstance(cfg.speed, SpeedRamp)
     t_fixed = float('inf') if ramp else cfg.initial.startup  # after this the speed parameters are constant
     kick = cfg.perturbation
     kick_step = -1 if kick.time is None else int(round(kick.time / dt))
+    pushed = bool(kick.push or kick.pitch_damping)   # an external force or torque on the base chain
     with _body(cfg) as body:
         st_len = cfg.pd.stance.length_target
         ini = cfg.initial
@@ -143,24 +144,16 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
             n_acc += 1
             load_acc = tuple(map(add, load_acc, sen.load))
             fed_acc = tuple(map(add, fed_acc, state.load_filtered))
-            if step % every == 0:
-                r = buf.n
-                d["time"][r] = t
-                d["body/x"][r], d["body/z"][r], d["body/pitch"][r], d["body/vx"][r] = sen.x, sen.z, sen.pitch, sen.vx
-                d["body/speed_target"][r] = cfg.speed_at(t) if varies else cfg.speed
-                d["legs/load"][r] = [a / n_acc for a in load_acc]
-                d["legs/load_feedback"][r] = [a / n_acc for a in fed_acc]
+            if step % every == 0:   # one value per trace, in gaitsim.record.TRACES order
+                sample((t, sen.x, sen.z, sen.pitch, sen.vx, cfg.speed_at(t) if varies else cfg.speed,
+                        tuple(a / n_acc for a in load_acc), tuple(a / n_acc for a in fed_acc), sen.contact,
+                        cmd.swing, sen.hip, sen.length, cmd.hip_torque, cmd.knee_force,
+                        state.cpg.yf, state.cpg.ye))
                 n_acc, load_acc, fed_acc = 0, (0.0,) * 4, (0.0,) * 4
-                d["legs/contact"][r] = sen.contact
-                d["legs/swing"][r] = cmd.swing
-                d["legs/hip_angle"][r] = sen.hip
-                d["legs/length"][r] = sen.length
-                d["legs/hip_torque"][r] = cmd.hip_torque
-                d["legs/knee_force"][r] = cmd.knee_force
-                d["cpg/flexor"][r] = state.cpg.yf
-                d["cpg/extensor"][r] = state.cpg.ye
-                buf.n += 1
-            body.actuate(cmd.hip_torque, cmd.knee_force, kick.push_at(t), kick.pitch_torque_at(t, sen.pitch_rate))
+            if pushed:
+                body.actuate(cmd.hip_torque, cmd.knee_force, kick.push_at(t), kick.pitch_torque_at(t, sen.pitch_rate))
+            else:
+                body.actuate(cmd.hip_torque, cmd.knee_force)
             body.step()
             if stop is not None and step % 1000 == 0 and stop():
                 status, reason = "interrupted", "stopped by the user"
@@ -172,4 +165,4 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         physics = body.physics_settings()
     physics["record_rate"] = 1.0 / (every * dt)
     physics["load_record"] = "interval mean"   # absent in files made before the loads were averaged (docs/hdf5.md)
-    return EpisodeResult(cfg, buf.trimmed(), status, t, reason, physics, wall, step)
+    return EpisodeResult(cfg, buf.arrays(), status, t, reason, physics, wall, step)

@@ -41,14 +41,22 @@ TRACES = {
 
 
 class TraceBuffer:
-    """Preallocated arrays filled row by row during an episode."""
+    """The samples of one episode, one tuple per sample with a value per trace in TRACES order,
+    made into arrays at the end (appending a tuple costs the episode loop less than writing
+    sixteen array rows)."""
 
-    def __init__(self, n: int):
-        self.n = 0
-        self.data = {k: np.zeros((n, 4) if leg else n, dtype=dt) for k, (leg, dt, _, _) in TRACES.items()}
+    def __init__(self):
+        self.rows: list[tuple] = []
 
-    def trimmed(self) -> dict[str, np.ndarray]:
-        return {k: v[: self.n] for k, v in self.data.items()}
+    @property
+    def n(self) -> int:
+        return len(self.rows)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        out = {}
+        for col, (k, (leg, dt, _, _)) in enumerate(TRACES.items()):
+            out[k] = np.array([row[col] for row in self.rows], dtype=dt).reshape((-1, 4) if leg else (-1,))
+        return out
 
 
 class EpisodeWriteError(OSError):

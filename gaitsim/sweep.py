@@ -1085,6 +1085,9 @@ def _run_sweep(sweep: Sweep, out, workers, force, executor, client, progress, lo
         if stale:
             log(f"{out}: {stale} finished episode file(s) were made by other gaitsim code (source_sha256 "
                 "differs or is missing): running them again")
+        # longest first: the last episodes a pool hands out are then short ones, and no worker waits
+        # alone on a 73 s ramp at the end (the order of the manifest stays that of the grid)
+        todo.sort(key=lambda ep: -ep.config.duration)
         skipped = len(sweep.episodes) - len(todo)
         n_workers = 1 if executor == "serial" else min(workers or _default_workers(), max(1, len(todo)))
         write_manifest(_frame(rows), out)

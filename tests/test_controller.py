@@ -99,3 +99,53 @@ def test_speed_map_points_must_agree_on_parameters():
     from gaitsim.config import ConfigError
     with pytest.raises(ConfigError, match="same speed parameters"):
         config_from_dict({"speed": 1.0, "speed_map": [{"speed": 0.5, "s": 1.0}, {"speed": 1.5, "tr": 0.05}]})
+
+
+def control_step_by_leg(state, sen, p, dt):
+    """The control law as a plain loop over the legs: the readable reference for ``control_step``."""
+    from gaitsim.controller import Command
+    from gaitsim.cpg import cpg_step
+    load = tuple(f + p.load_alpha * (x - f) for f, x in zip(state.load_filtered, sen.load))
+    feed_e, feed_f = [], []
+    for i in range(4):
+        theta = sen.hip[i] - sen.pitch if p.hip_vertical else sen.hip[i]
+        hip_fb = p.k1 * (theta - p.theta0)
+        feed_e.append(hip_fb)
+        feed_f.append(-hip_fb - p.k2 * load[i])
+    cpg = cpg_step(state.cpg, p.weights, p.s, p.tr, feed_e, feed_f, dt)
+    torques, forces, swing = [], [], []
+    for i in range(4):
+        sw = cpg.uf[i] > 0.0
+        hip, hip_rate = sen.hip[i], sen.hip_rate[i]
+        if p.pd_vertical:
+            hip, hip_rate = hip - sen.pitch, hip_rate - sen.pitch_rate
+        if sw:
+            tq = p.sw_hip_kp * (p.sw_hip - hip) - p.sw_hip_kd * hip_rate
+            fk = p.sw_len_kp * (p.sw_len - sen.length[i]) - p.sw_len_kd * sen.length_rate[i]
+        else:
+            tq = p.st_hip_kp * (p.st_hip - hip) - p.st_hip_kd * hip_rate
+            fk = p.st_len_kp * (p.st_len - sen.length[i]) - p.st_len_kd * sen.length_rate[i]
+        torques.append(tq)
+        forces.append(fk)
+        swing.append(sw)
+    return ControllerState(cpg, load), Command(tuple(torques), tuple(forces), tuple(swing))
+
+
+@pytest.mark.parametrize("options", [
+    {}, {"feedback": {"hip_reference": "vertical", "load_filter_tau": 0.005},
+         "pd": {"hip_reference": "vertical"}}])
+def test_control_step_is_the_loop_over_the_legs_bit_for_bit(options):
+    """Random sensor readings and states, both hip references, raw and filtered loads."""
+    import numpy as np
+    rng = np.random.default_rng(3)
+    cfg = config_from_dict({**options, "feedback": {"k2": 0.07, **options.get("feedback", {})}})
+    p = control_params(cfg, 1.3)
+
+    def four(lo=-1.0, hi=1.0):
+        return tuple(rng.uniform(lo, hi, 4).tolist())
+    for _ in range(2000):
+        st = ControllerState(CPGState(four(), four(), four(), four()), four(0, 30))
+        load = four(0, 30)
+        sen = Sensors(0.0, 0.2, rng.uniform(-0.3, 0.3), 1.0, rng.uniform(-2, 2), four(), four(-5, 5),
+                      four(0.1, 0.2), four(), load, tuple(f > 0 for f in load))
+        assert control_step(st, sen, p, 0.0005) == control_step_by_leg(st, sen, p, 0.0005)

@@ -49,3 +49,32 @@ def test_isolated_network_oscillates_in_trot(seed, network, expected):
 def test_seed_changes_initial_state():
     assert initial_state(0, 0.5) != initial_state(1, 0.5)
     assert initial_state(3, 0.5) == initial_state(3, 0.5)
+
+
+def cpg_step_by_leg(state, w, s, tr, feed_e, feed_f, dt):
+    """The module's equations as a plain loop over the legs and their CONTRA / IPSI partners:
+    the readable reference for the written-out ``cpg_step``."""
+    from gaitsim.cpg import CONTRA, IPSI, CPGState
+    ue, uf, ve, vf = state
+    ye, yf = state.ye, state.yf
+    kr, ka = dt / tr, dt / w.ta
+    nue, nuf, nve, nvf = [], [], [], []
+    for i in range(4):
+        j, k = CONTRA[i], IPSI[i]
+        nue.append(ue[i] + kr * (-ue[i] + w.c * yf[i] + w.a * ye[j] + w.b * ye[k] - w.beta * ve[i] + s + feed_e[i]))
+        nuf.append(uf[i] + kr * (-uf[i] + w.c * ye[i] + w.a * yf[j] + w.b * yf[k] - w.beta * vf[i] + s + feed_f[i]))
+        nve.append(ve[i] + ka * (ye[i] - ve[i]))
+        nvf.append(vf[i] + ka * (yf[i] - vf[i]))
+    return CPGState(tuple(nue), tuple(nuf), tuple(nve), tuple(nvf))
+
+
+def test_written_out_step_is_the_loop_over_the_legs_bit_for_bit():
+    """Random states, weights (each of a, b, c distinct, so a partner mixed up would show) and feedback."""
+    from gaitsim.cpg import CPGState
+    rng = np.random.default_rng(7)
+    for _ in range(2000):
+        st = CPGState(*(tuple(rng.uniform(-1, 1, 4).tolist()) for _ in range(4)))
+        w = CPGWeights(*rng.uniform(0.1, 1.0, 2).tolist(), *rng.uniform(-2.0, 0.0, 3).tolist())
+        fe, ff = rng.uniform(-1, 1, 4).tolist(), rng.uniform(-1, 1, 4).tolist()
+        s, tr, dt = rng.uniform(0.5, 2.0), rng.uniform(0.02, 0.1), rng.choice([0.0005, 0.001])
+        assert cpg_step(st, w, s, tr, fe, ff, dt) == cpg_step_by_leg(st, w, s, tr, fe, ff, dt)
