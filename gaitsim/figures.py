@@ -5,6 +5,7 @@ in the paper's figures.
 """
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import matplotlib
@@ -22,11 +23,25 @@ LEG_COLOURS = {"LF": "tab:blue", "LH": "tab:cyan", "RF": "tab:red", "RH": "tab:o
 GAIT_COLOURS = dict(zip(GAITS + ("none",), plt.get_cmap("tab10").colors))
 
 
+# what makes two saves of the same figure differ byte for byte: the SVG's date and its random element ids
+STABLE_METADATA = {"svg": {"Date": None}, "pdf": {"CreationDate": None}}
+SVG_HASH_SALT = "gaitsim"
+
+
 def save(fig, path: Path, formats=("png", "svg")) -> list[Path]:
+    """Write the figure in each format, atomically (a temporary file renamed onto the name, so
+    an interrupted report leaves no half-written figure) and reproducibly (the same figure gives
+    the same bytes: no date, fixed SVG ids)."""
     out = []
     for ext in formats:
         p = path.with_suffix("." + ext)
-        fig.savefig(p, dpi=130, bbox_inches="tight")
+        tmp = p.with_name(f".{p.name}.{os.getpid()}.tmp")
+        try:
+            with plt.rc_context({"svg.hashsalt": SVG_HASH_SALT}):
+                fig.savefig(tmp, format=ext, dpi=130, bbox_inches="tight", metadata=STABLE_METADATA.get(ext))
+            os.replace(tmp, p)
+        finally:
+            tmp.unlink(missing_ok=True)
         out.append(p)
     plt.close(fig)
     return out

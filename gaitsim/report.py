@@ -41,47 +41,71 @@ def _episode_files(out: Path) -> list[Path]:
     return [f for f in files if f.exists()]
 
 
-def collect(out: Path) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
-    """(episode table, ramp records, per-stride table of constant-speed k2>0 episodes)."""
+def collect(out: Path, workers: int = 1) -> tuple[pd.DataFrame, list[dict], pd.DataFrame]:
+    """(episode table, ramp records, per-stride table of constant-speed k2>0 episodes), the files
+    read in manifest order; ``workers`` > 1 reads them in that many processes (the same tables)."""
     rows, ramps, stride_rows = [], [], []
-    for f in _episode_files(out):
-        try:
-            traces, attrs = read_episode(f)
-        except EpisodeFileError:
+    for part in _map_files(_collect_file, _episode_files(out), workers):
+        if part is None:   # unreadable file
             continue
-        p = episode_params(attrs)
-        a = _analysis_config(attrs)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            s = summarize(traces, attrs, a)
-        row = {"file": f.name, **p, **{k: v for k, v in s.items() if k not in ("seed",)}}
+        row, ramp, strides_ = part
         rows.append(row)
-        if p["ramp"]:
-            ramps.append({**p, "file": f.name, "status": s.get("status"), "end_time": s.get("end_time"),
-                          "timeline": gait_timeline(traces, attrs, a)})
-        elif s.get("status") == "ok":
-            st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
-            windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
-            chosen = windows.get(a.late_stance) or stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
-            stances = stance_differences(traces, st)
-            feet = episode_footfalls(traces, st, a.level_threshold)
-            hands = pair_handovers(traces, st)
-            for i, (s_, tl) in enumerate(zip(st, chosen)):
-                row = {"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
-                       "footfall_gait": footfall_gait(feet[i][0]), "steady_strides": a.steady_strides,
-                       "level_threshold": a.level_threshold,
-                       "episode_gait": s.get("gait"), "episode_steady": bool(s.get("steady")),
-                       "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
-                       "pitch_pair1": tl[2], "pitch_pair2": tl[3],
-                       "load_diff_pair1": tl[4], "load_diff_pair2": tl[5],
-                       "stance_diff_pair1": stances[i][0], "stance_diff_pair2": stances[i][1], "period": s_.period}
-                for pair, (first, rel, delay) in hands[i].items():
-                    row.update({f"first_{pair}": first, f"handover_{pair}": rel, f"handover_delay_{pair}": delay})
-                for w, rows_w in windows.items():
-                    row.update({f"pitch_pair1_w{w}": rows_w[i][2], f"pitch_pair2_w{w}": rows_w[i][3],
-                                f"load_diff_pair1_w{w}": rows_w[i][4], f"load_diff_pair2_w{w}": rows_w[i][5]})
-                stride_rows.append(row)
+        if ramp is not None:
+            ramps.append(ramp)
+        stride_rows += strides_
     return pd.DataFrame(rows), ramps, pd.DataFrame(stride_rows)
+
+
+def _map_files(fn, files: list[Path], workers: int):
+    """``map(fn, files)``, in ``workers`` processes when asked (results in the order of ``files``)."""
+    if workers <= 1 or len(files) < 2:
+        return map(fn, files)
+    from gaitsim.sweep import process_pool
+    with process_pool(workers) as pool:
+        return list(pool.map(fn, files, chunksize=max(1, len(files) // (4 * workers))))
+
+
+def _collect_file(f: Path) -> tuple[dict, dict | None, list[dict]] | None:
+    """One episode file's summary row, its ramp record (ramps) and its stride rows (steady-speed
+    episodes that ran to the end); None for a file that cannot be read."""
+    try:
+        traces, attrs = read_episode(f)
+    except EpisodeFileError:
+        return None
+    p = episode_params(attrs)
+    a = _analysis_config(attrs)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        s = summarize(traces, attrs, a)
+    row = {"file": f.name, **p, **{k: v for k, v in s.items() if k not in ("seed",)}}
+    if p["ramp"]:
+        ramp = {**p, "file": f.name, "status": s.get("status"), "end_time": s.get("end_time"),
+                "timeline": gait_timeline(traces, attrs, a)}
+        return row, ramp, []
+    stride_rows = []
+    if s.get("status") == "ok":
+        st = strides(swing_onsets(traces), a.level_threshold, t_from=a.warmup)
+        windows = {w: stride_tilts(traces, st, w, a.tilt_threshold) for w in WINDOWS}
+        chosen = windows.get(a.late_stance) or stride_tilts(traces, st, a.late_stance, a.tilt_threshold)
+        stances = stance_differences(traces, st)
+        feet = episode_footfalls(traces, st, a.level_threshold)
+        hands = pair_handovers(traces, st)
+        for i, (s_, tl) in enumerate(zip(st, chosen)):
+            r = {"file": f.name, "k2": p["k2"], "speed": s.get("speed"), "gait": s_.gait,
+                 "footfall_gait": footfall_gait(feet[i][0]), "steady_strides": a.steady_strides,
+                 "level_threshold": a.level_threshold,
+                 "episode_gait": s.get("gait"), "episode_steady": bool(s.get("steady")),
+                 "lag1": s_.lag1, "lag2": s_.lag2, "tilt_pair1": tl[0], "tilt_pair2": tl[1],
+                 "pitch_pair1": tl[2], "pitch_pair2": tl[3],
+                 "load_diff_pair1": tl[4], "load_diff_pair2": tl[5],
+                 "stance_diff_pair1": stances[i][0], "stance_diff_pair2": stances[i][1], "period": s_.period}
+            for pair, (first, rel, delay) in hands[i].items():
+                r.update({f"first_{pair}": first, f"handover_{pair}": rel, f"handover_delay_{pair}": delay})
+            for w, rows_w in windows.items():
+                r.update({f"pitch_pair1_w{w}": rows_w[i][2], f"pitch_pair2_w{w}": rows_w[i][3],
+                          f"load_diff_pair1_w{w}": rows_w[i][4], f"load_diff_pair2_w{w}": rows_w[i][5]})
+            stride_rows.append(r)
+    return row, None, stride_rows
 
 
 WINDOWS = (0.25, 0.5, 1.0)  # latter fractions of a pair's common stance compared in the report
@@ -381,7 +405,8 @@ def set_probes_apart(df: pd.DataFrame, ramps: list[dict]) -> tuple[pd.DataFrame,
     return df[~pushed | df.ramp], df[pushed & ~df.ramp], ramps, n_damped
 
 
-def build_report(name: str, out: str | Path) -> Path:
+def build_report(name: str, out: str | Path, workers: int = 1) -> Path:
+    """The named report of the sweep folder ``out``; ``workers`` processes read its episode files."""
     from gaitsim import figures
 
     if name == "gait_map":
@@ -389,7 +414,7 @@ def build_report(name: str, out: str | Path) -> Path:
     if name != "paper":
         raise ValueError(f"unknown report {name!r} (known: paper, gait_map)")
     out = Path(out)
-    df, ramps, st = collect(out)
+    df, ramps, st = collect(out, workers)
     if df.empty:
         raise ValueError(f"{out}: no readable episode files")
     df.to_csv(out / "summary.csv", index=False)

@@ -725,6 +725,17 @@ def _importable_main():
             setattr(main, k, v)
 
 
+@contextlib.contextmanager
+def process_pool(workers: int):
+    """A local pool of ``workers`` processes started as the sweep's are (forkserver, gaitsim
+    imported from where this process imports it, ``__main__`` not re-run); for other per-file
+    work such as the report's reading of the episode files."""
+    from concurrent.futures import ProcessPoolExecutor
+    with _importable_main(), _workers_import_like_us(), \
+            ProcessPoolExecutor(max_workers=workers, mp_context=_mp_context()) as pool:
+        yield pool
+
+
 class _CtrlC:
     """Ctrl-C during a sweep: remember it, tell running episodes to stop, raise KeyboardInterrupt.
 
@@ -1146,7 +1157,9 @@ def _run_sweep(sweep: Sweep, out, workers, force, executor, client, progress, lo
     df = read_manifest(out)
     df.attrs["sweep"] = stats
     if sweep.report:
-        stats["report"] = _build_report(sweep.report, out, log)
+        # the report reads the episode files in as many processes as the sweep may run episodes in
+        readers = 1 if executor == "serial" else (workers or _default_workers())
+        stats["report"] = _build_report(sweep.report, out, log, readers)
     return df
 
 
@@ -1161,14 +1174,14 @@ def _read_meta(out: Path) -> dict:
         return {}
 
 
-def _build_report(name: str, out: Path, log) -> Optional[str]:
+def _build_report(name: str, out: Path, log, workers: int = 1) -> Optional[str]:
     try:
         from gaitsim.report import build_report
     except ImportError as exc:
         log(f"report '{name}' not built: gaitsim.report is not available ({exc})")
         return None
     try:
-        result = build_report(name, out)
+        result = build_report(name, out, workers)
     except Exception as exc:
         log(f"report '{name}' failed: {type(exc).__name__}: {exc}")
         return None

@@ -65,6 +65,28 @@ def test_tiny_paper_sweep_builds_the_report(tmp_path):
         start, duration = float(cmd[cmd.index("--start") + 1]), float(cmd[cmd.index("--duration") + 1])
         assert start >= 1.0 and duration > 0, cmd   # after the warm-up
 
+    # the same report read by 2 processes, into a copy of the folder: every table and figure byte for
+    # byte the same (the figures carry no date and fixed SVG ids), report.md but for the folder's name
+    import shutil
+    from gaitsim.report import build_report
+    again = tmp_path / "again"
+    shutil.copytree(out, again)
+    def made_in(folder):   # what the report writes (the manifest is the sweep's)
+        return sorted(p.name for p in folder.iterdir() if p.suffix in (".md", ".csv", ".png", ".svg")
+                      and p.name != "manifest.csv")
+    made = made_in(out)
+    for name in made:
+        (again / name).unlink()
+    build_report("paper", again, workers=2)
+    assert made_in(again) == made
+    assert not [p.name for p in again.iterdir() if p.name.endswith(".tmp")]
+    for name in made:
+        first, second = (out / name).read_bytes(), (again / name).read_bytes()
+        if name == "report.md":
+            first = first.replace(str(out).encode(), b"FOLDER")
+            second = second.replace(str(again).encode(), b"FOLDER")
+        assert first == second, name
+
 
 def test_report_survives_a_ramp_that_falls_before_its_first_stride(tmp_path):
     out, summary = paper_report(tmp_path, 2, """
