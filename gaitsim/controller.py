@@ -84,6 +84,12 @@ class SpeedPath:
         self.keys = pts[0].given() if pts else ()
         self.points = [(p.speed, {k: getattr(p, k) for k in self.keys}) for p in pts]
         self.base = _control_params(cfg, self.fixed)
+        # for __call__: where in ControlParams each given speed parameter goes, its value at each point,
+        # and the map's segments (lower point, upper point)
+        given = [(field, key) for field, key in SPEED_FIELDS.items() if key in self.keys]
+        self._slots = tuple(ControlParams._fields.index(field) for field, _ in given)
+        self._values = [(p.speed, tuple(getattr(p, key) for _, key in given)) for p in pts]
+        self._segments = list(zip(self._values, self._values[1:]))
 
     def parameters(self, speed: float) -> dict[str, float]:
         """The seven speed parameters at ``speed``: those the speed_map gives, linear in speed between
@@ -103,9 +109,25 @@ class SpeedPath:
         out.update(pts[-1][1])
         return out
 
+    def given_values(self, speed: float) -> tuple[float, ...]:
+        """The speed parameters the speed_map gives, at ``speed``, as ``parameters`` works them out
+        (the same arithmetic), in SPEED_FIELDS order."""
+        vals = self._values
+        if speed <= vals[0][0]:
+            return vals[0][1]
+        for (v_lo, lo), (v_hi, hi) in self._segments:
+            if speed <= v_hi:
+                f = (speed - v_lo) / (v_hi - v_lo)
+                return tuple([(1 - f) * a + f * b for a, b in zip(lo, hi)])
+        return vals[-1][1]
+
     def __call__(self, speed: float) -> ControlParams:
-        sp = self.parameters(speed)
-        return self.base._replace(**{field: sp[key] for field, key in SPEED_FIELDS.items()})
+        if not self._values:
+            return self.base
+        row = list(self.base)
+        for slot, value in zip(self._slots, self.given_values(speed)):
+            row[slot] = value
+        return ControlParams._make(row)
 
 
 def speed_parameters(cfg: EpisodeConfig, speed: float) -> dict[str, float]:

@@ -115,6 +115,8 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         noise = load_noise_for(cfg)   # None unless feedback.load_noise > 0
         path = SpeedPath(cfg)
         params = path(cfg.speed_at(0.0))
+        # the target speed once it no longer varies: speed_at(t) is the config's speed after the start-up
+        steady = None if ramp else float(cfg.speed)
         status, reason, t = "ok", "", 0.0
         n_acc, load_acc, fed_acc = 0, (0.0,) * 4, (0.0,) * 4   # steps and load sums since the last sample
         t0 = time.perf_counter()
@@ -122,7 +124,10 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
         for step in range(n_steps):
             t = step * dt
             if varies and t <= t_fixed + dt:
-                params = path(cfg.speed_at(t))
+                target = cfg.speed_at(t)
+                params = path(target)
+            else:
+                target = steady
             if step == kick_step:
                 body.kick_pitch_rate(kick.pitch_rate)
             sen = body.sense()
@@ -145,7 +150,7 @@ def run_episode(cfg: EpisodeConfig, stop=None) -> EpisodeResult:
             load_acc = tuple(map(add, load_acc, sen.load))
             fed_acc = tuple(map(add, fed_acc, state.load_filtered))
             if step % every == 0:   # one value per trace, in gaitsim.record.TRACES order
-                sample((t, sen.x, sen.z, sen.pitch, sen.vx, cfg.speed_at(t) if varies else cfg.speed,
+                sample((t, sen.x, sen.z, sen.pitch, sen.vx, target,
                         tuple(a / n_acc for a in load_acc), tuple(a / n_acc for a in fed_acc), sen.contact,
                         cmd.swing, sen.hip, sen.length, cmd.hip_torque, cmd.knee_force,
                         state.cpg.yf, state.cpg.ye))

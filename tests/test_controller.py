@@ -149,3 +149,21 @@ def test_control_step_is_the_loop_over_the_legs_bit_for_bit(options):
         sen = Sensors(0.0, 0.2, rng.uniform(-0.3, 0.3), 1.0, rng.uniform(-2, 2), four(), four(-5, 5),
                       four(0.1, 0.2), four(), load, tuple(f > 0 for f in load))
         assert control_step(st, sen, p, 0.0005) == control_step_by_leg(st, sen, p, 0.0005)
+
+
+def test_speed_path_gives_the_parameters_of_its_readable_form_bit_for_bit():
+    """``SpeedPath(cfg)(v)`` (slots filled from precomputed points, as the episode loop asks) against
+    ``SpeedPath.parameters`` (a dict per call): below, on, between and beyond the shipped map's points."""
+    import numpy as np
+    from gaitsim.config import load_config
+    from gaitsim.controller import SPEED_FIELDS, SpeedPath
+    from tests.conftest import ROOT
+    cfg = load_config(ROOT / "configs" / "model.yaml")
+    path = SpeedPath(cfg)
+    speeds = [p.speed for p in cfg.speed_map] + np.linspace(0.0, 3.5, 3001).tolist()
+    for v in speeds:
+        sp = path.parameters(v)
+        assert path(v) == path.base._replace(**{f: sp[k] for f, k in SPEED_FIELDS.items()}), v
+    assert path(0.0).s != path(3.5).s   # the map does move the parameters
+    bare = config_from_dict({})          # no speed_map: the cpg and pd values at every speed
+    assert SpeedPath(bare)(1.0) == SpeedPath(bare)(2.0) == SpeedPath(bare).base
