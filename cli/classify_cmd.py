@@ -106,9 +106,9 @@ def classify(
             cols = [c for c in dict.fromkeys(lead + rest) if c in df.columns]
         typer.echo(df[cols].to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     if table_out is not None and not df.empty:
-        from gaitsim.sweep import _atomic_write_text
+        from gaitsim.atomic import write_text_atomic
         try:
-            _atomic_write_text(table_out, rule_tables_markdown(_steady_filled(df)))
+            write_text_atomic(table_out, rule_tables_markdown(_steady_filled(df)))
         except OSError as exc:
             fail(f"--table {table_out}: {exc.strerror or exc}; not written", EXIT_FAILED)
         typer.echo(f"wrote {table_out}")
@@ -144,11 +144,12 @@ def _steady_filled(df):
 def _classify_sweep(folder: Path, warmup: Optional[float]):
     """A sweep folder: classify its manifest's episodes; write episodes.csv and episodes_tilt_table.md there."""
     from gaitsim.analysis.table import rule_tables_markdown
-    from gaitsim.sweep import _atomic_write_text, _read_meta, classify_sweep
+    from gaitsim.atomic import write_text_atomic
+    from gaitsim.sweep import _read_meta, classify_sweep
 
     df, problems = classify_sweep(folder, warmup)
     keys = [k for k in (_read_meta(folder).get("swept_keys") or []) if k in df.columns]
-    _atomic_write_text(folder / "episodes.csv", df.to_csv(index=False))
-    _atomic_write_text(folder / "episodes_tilt_table.md", rule_tables_markdown(_steady_filled(df)))
+    write_text_atomic(folder / "episodes.csv", df.to_csv(index=False))
+    write_text_atomic(folder / "episodes_tilt_table.md", rule_tables_markdown(_steady_filled(df)))
     typer.echo(f"wrote {folder / 'episodes.csv'} and {folder / 'episodes_tilt_table.md'}", err=True)
     return df, problems, keys

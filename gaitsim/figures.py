@@ -5,7 +5,6 @@ in the paper's figures.
 """
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import matplotlib
@@ -15,6 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from gaitsim.analysis.footfalls import stance  # noqa: E402
+from gaitsim.atomic import replacing  # noqa: E402
 from gaitsim.analysis.gaits import GAITS  # noqa: E402
 
 # Paper's footfall row order (Fig. 3): LF, LH, RF, RH; columns of the data are LF, RF, LH, RH.
@@ -29,19 +29,13 @@ SVG_HASH_SALT = "gaitsim"
 
 
 def save(fig, path: Path, formats=("png", "svg")) -> list[Path]:
-    """Write the figure in each format, atomically (a temporary file renamed onto the name, so
-    an interrupted report leaves no half-written figure) and reproducibly (the same figure gives
-    the same bytes: no date, fixed SVG ids)."""
+    """Write the figure in each format, atomically (gaitsim.atomic) and reproducibly (the same figure
+    gives the same bytes: no date, fixed SVG ids)."""
     out = []
     for ext in formats:
         p = path.with_suffix("." + ext)
-        tmp = p.with_name(f".{p.name}.{os.getpid()}.tmp")
-        try:
-            with plt.rc_context({"svg.hashsalt": SVG_HASH_SALT}):
-                fig.savefig(tmp, format=ext, dpi=130, bbox_inches="tight", metadata=STABLE_METADATA.get(ext))
-            os.replace(tmp, p)
-        finally:
-            tmp.unlink(missing_ok=True)
+        with replacing(p, sync=False) as tmp, plt.rc_context({"svg.hashsalt": SVG_HASH_SALT}):
+            fig.savefig(tmp, format=ext, dpi=130, bbox_inches="tight", metadata=STABLE_METADATA.get(ext))
         out.append(p)
     plt.close(fig)
     return out

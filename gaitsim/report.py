@@ -28,6 +28,7 @@ from gaitsim.analysis.summary import (_analysis_config, episode_params, establis
 from gaitsim.analysis.table import (GRADIENT_TITLE, cells_with_their_gait, lag_tilt_gradient_markdown, rule_share,
                                     tilt_table_markdown)
 from gaitsim.analysis.tilt import stance_differences, stride_tilts, tilt_state
+from gaitsim.atomic import write_text_atomic
 from gaitsim.record import EpisodeFileError, read_episode
 
 
@@ -417,7 +418,7 @@ def build_report(name: str, out: str | Path, workers: int = 1) -> Path:
     df, ramps, st = collect(out, workers)
     if df.empty:
         raise ValueError(f"{out}: no readable episode files")
-    df.to_csv(out / "summary.csv", index=False)
+    write_text_atomic(out / "summary.csv", df.to_csv(index=False))
     first_file = df.file.iloc[0]
     df, lean, ramps, n_damped = set_probes_apart(df, ramps)
     st = st[st.file.isin(set(df.file))] if not st.empty else st
@@ -457,7 +458,7 @@ def build_report(name: str, out: str | Path, workers: int = 1) -> Path:
     thr = threshold_sensitivity(st[st.k2 > 0], fb) if not st.empty else "(no strides)\n"
     hand = handover_table(st[st.k2 > 0]) if not st.empty else "(no strides)\n"
     gradient = lag_tilt_gradient_markdown(const)   # k2 > 0 by itself; the k2 = 0 episodes are its control
-    (out / "tilt_table.md").write_text("# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
+    write_text_atomic(out / "tilt_table.md", "# 3x3 tilt-to-gait table (k2 > 0, constant speeds)\n\n## Episodes "
                                        "(steady ones; tilt = most common late-stance tilt)\n\n" + table_ep +
                                        cells +
                                        "\n## Strides\n\n" + table_st +
@@ -483,14 +484,14 @@ def build_report(name: str, out: str | Path, workers: int = 1) -> Path:
                   "threshold than the configured one (same strides and lags, renamed; docs/analysis.md).\n\n"
                   + level_threshold_sensitivity(fb_strides, int(fb_strides.steady_strides.iloc[0]),
                                                 configured=float(fb_strides.level_threshold.iloc[0])))
-    (out / "gait_stats.md").write_text(stats)
+    write_text_atomic(out / "gait_stats.md", stats)
     seq = ramp_sequences(ramps)
-    (out / "ramps.md").write_text(seq)
+    write_text_atomic(out / "ramps.md", seq)
     k0 = Counter(base.gait)
     a = _analysis_config(read_episode(out / first_file)[1])
     lean_md = lean_section(lean)
     if lean_md:
-        (out / "lean.md").write_text("# Lean probes (perturbation.push)\n\n" + lean_md)
+        write_text_atomic(out / "lean.md", "# Lean probes (perturbation.push)\n\n" + lean_md)
     report = [f"# gaitsim paper reproduction: {out}", "",
               f"{len(df) + len(lean)} episodes ({len(const)} constant-speed ok, "
               + (f"{len(lean)} lean probes in lean.md, " if len(lean) else "")
@@ -514,7 +515,7 @@ def build_report(name: str, out: str | Path, workers: int = 1) -> Path:
               ["## Movies", "", "The four strides of each gait drawn in `fig_gaits`, as a stick-figure movie "
                "(a GIF beside the episode file; `gaitsim animate --help`):", "", *movies, ""] if movies else []) + [
               "## Figures", ""] + [f"![{p.stem}]({p.name})" for p in made if p.suffix == ".png"]
-    (out / "report.md").write_text("\n".join(report) + "\n")
+    write_text_atomic(out / "report.md", "\n".join(report) + "\n")
     return out / "report.md"
 
 
@@ -534,13 +535,13 @@ def build_gait_map(out: str | Path) -> Path:
             s = summarize(traces, attrs)
         rows.append({"file": f.name, **episode_params(attrs), **{k: v for k, v in s.items() if k != "seed"}})
     df = pd.DataFrame(rows)
-    df.to_csv(out / "summary.csv", index=False)
+    write_text_atomic(out / "summary.csv", df.to_csv(index=False))
     made = figures.gait_map(df[~df.ramp], out / "fig_gait_map")
     table = df[~df.ramp].pivot_table(index="k2", columns="speed_param", values="gait",
                                      aggfunc=lambda g: "/".join(sorted(set(g))))
     md = ["| k2 \\ speed | " + " | ".join(f"{c:g}" for c in table.columns) + " |",
           "|---|" + "---|" * len(table.columns)]
     md += [f"| {k:g} | " + " | ".join(str(v) for v in r.values) + " |" for k, r in table.iterrows()]
-    (out / "gait_map.md").write_text("# Gait map (gaits over seeds)\n\n" + "\n".join(md) + "\n\n"
+    write_text_atomic(out / "gait_map.md", "# Gait map (gaits over seeds)\n\n" + "\n".join(md) + "\n\n"
                                      + "\n".join(f"![{p.stem}]({p.name})" for p in made if p.suffix == ".png") + "\n")
     return out / "gait_map.md"

@@ -44,6 +44,7 @@ import yaml
 
 from gaitsim.config import (ConfigError, EpisodeConfig, _line_of, load_config, parse_override, read_yaml,
                             suggest)
+from gaitsim.atomic import write_text_atomic
 from gaitsim.provenance import file_digest, source_digest
 
 SWEEP_KEYS = ("base", "sweep", "report")
@@ -468,26 +469,10 @@ def _finished(path: Path) -> tuple[Optional[str], bool]:
     return st, st in DONE and source == source_digest()
 
 
-def _atomic_write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        mask = os.umask(0)
-        os.umask(mask)
-        os.fchmod(fd, 0o666 & ~mask)
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def write_manifest(df, out: str | Path) -> Path:
     """Write ``out/manifest.csv`` atomically (temporary file, then rename)."""
     path = Path(out) / MANIFEST
-    _atomic_write_text(path, df.to_csv(index=False))
+    write_text_atomic(path, df.to_csv(index=False))
     return path
 
 
@@ -1066,7 +1051,7 @@ def _run_sweep(sweep: Sweep, out, workers, force, executor, client, progress, lo
     with _locked(out):
         _remove_stale_temporaries(out)
         old_swept = _read_meta(out).get("swept_keys")
-        _atomic_write_text(out / META, json.dumps({
+        write_text_atomic(out / META, json.dumps({
             "config": str(sweep.path.resolve()), "base": str(sweep.base) if sweep.base else None,
             "swept_keys": swept, "episodes": len(sweep.episodes), "report": sweep.report}, indent=1) + "\n")
         old_rows = {}

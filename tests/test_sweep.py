@@ -449,11 +449,11 @@ def test_report_hook(tmp_path, monkeypatch):
     import types
     calls = []
     mod = types.ModuleType("gaitsim.report")
-    mod.build_report = lambda name, out: calls.append((name, Path(out))) or Path(out) / "report.md"
+    mod.build_report = lambda name, out, workers: calls.append((name, Path(out), workers)) or Path(out) / "report.md"
     monkeypatch.setitem(sys.modules, "gaitsim.report", mod)
     path = sweep_file(tmp_path, "report: paper\nsweep:\n  grid: {seed: [0]}\n")
     run_sweep(path, out=tmp_path / "out", executor="serial", progress=False)
-    assert calls == [("paper", tmp_path / "out")]
+    assert calls == [("paper", tmp_path / "out", 1)]   # a serial sweep reads its files in one process
 
     monkeypatch.setitem(sys.modules, "gaitsim.report", None)   # not written yet: a warning
     said = []
