@@ -41,22 +41,34 @@ TRACES = {
 
 
 class TraceBuffer:
-    """The samples of one episode, one tuple per sample with a value per trace in TRACES order,
-    made into arrays at the end (appending a tuple costs the episode loop less than writing
-    sixteen array rows)."""
+    """The samples of one episode: ``add`` takes one tuple per sample, a value per trace in TRACES
+    order (cheaper for the episode loop than writing sixteen array rows); every CHUNK samples they
+    are packed into arrays, so a long episode holds numpy's memory, not Python objects'."""
+
+    CHUNK = 4096
 
     def __init__(self):
-        self.rows: list[tuple] = []
+        self.n = 0
+        self._rows: list[tuple] = []
+        self._chunks: dict[str, list[np.ndarray]] = {k: [] for k in TRACES}
 
-    @property
-    def n(self) -> int:
-        return len(self.rows)
+    def add(self, row: tuple) -> None:
+        self._rows.append(row)
+        self.n += 1
+        if len(self._rows) == self.CHUNK:
+            self._pack()
+
+    def _pack(self) -> None:
+        rows = self._rows
+        if rows and len(rows[0]) != len(TRACES):
+            raise ValueError(f"a sample has {len(rows[0])} values, TRACES names {len(TRACES)}")
+        for col, (k, (leg, dt, _, _)) in enumerate(TRACES.items()):
+            self._chunks[k].append(np.array([row[col] for row in rows], dtype=dt).reshape((-1, 4) if leg else (-1,)))
+        self._rows = []
 
     def arrays(self) -> dict[str, np.ndarray]:
-        out = {}
-        for col, (k, (leg, dt, _, _)) in enumerate(TRACES.items()):
-            out[k] = np.array([row[col] for row in self.rows], dtype=dt).reshape((-1, 4) if leg else (-1,))
-        return out
+        self._pack()
+        return {k: np.concatenate(parts) for k, parts in self._chunks.items()}
 
 
 class EpisodeWriteError(OSError):

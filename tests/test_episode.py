@@ -235,3 +235,30 @@ def test_every_shipped_sweep_config_resolves(path):
     assert len(sweep.episodes) > 0
     first = sweep.episodes[0].config.model_copy(update={"duration": 0.5})
     assert run_episode(first).status == "ok"
+
+
+def test_trace_buffer_packs_in_chunks_to_the_same_arrays():
+    """Samples packed every CHUNK rows give the arrays of one pack (values, dtypes, shapes); a sample
+    with a value too few is refused rather than shifting every trace after it."""
+    import numpy as np
+    from gaitsim.record import TRACES, TraceBuffer
+    rng = np.random.default_rng(0)
+
+    def row(i):
+        return tuple((rng.random(4) > 0.5).tolist() if dt == "?" else tuple(rng.random(4).tolist()) if leg
+                     else float(i) for leg, dt, _, _ in TRACES.values())
+    rows = [row(i) for i in range(10)]
+    one, chunked = TraceBuffer(), TraceBuffer()
+    chunked.CHUNK = 3
+    for r in rows:
+        one.add(r)
+        chunked.add(r)
+    a, b = one.arrays(), chunked.arrays()
+    assert chunked.n == 10 and list(a) == list(TRACES)
+    for k in TRACES:
+        assert a[k].dtype == b[k].dtype and a[k].shape == b[k].shape == ((10, 4) if TRACES[k][0] else (10,))
+        assert np.array_equal(a[k], b[k]), k
+    bad = TraceBuffer()
+    bad.add(rows[0][:-1])
+    with pytest.raises(ValueError, match="values"):
+        bad.arrays()
