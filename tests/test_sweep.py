@@ -525,3 +525,16 @@ def test_a_script_without_main_guard_can_run_a_sweep(tmp_path):
     r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "['ok']", r.stdout + r.stderr
+
+
+def test_longest_episodes_run_first_and_the_manifest_keeps_the_grid_order(tmp_path, monkeypatch):
+    """The pool is handed the longest episodes first (no worker left alone with a long ramp at the end);
+    the manifest lists the episodes in the sweep's own order."""
+    import gaitsim.sweep as sweep_mod
+    ran = []
+    real = sweep_mod.run_one
+    monkeypatch.setattr(sweep_mod, "run_one", lambda cfg, path, stop=None: ran.append(cfg.duration) or real(cfg, path, stop))
+    path = sweep_file(tmp_path, "sweep:\n  grid: {duration: [0.2, 0.6, 0.4]}\n")
+    df = run_sweep(path, out=tmp_path / "out", executor="serial", progress=False)
+    assert ran == [0.6, 0.4, 0.2]
+    assert list(df.episode) == ["duration=0.2", "duration=0.6", "duration=0.4"]
