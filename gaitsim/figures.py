@@ -14,8 +14,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from gaitsim.analysis.footfalls import stance  # noqa: E402
-from gaitsim.atomic import replacing  # noqa: E402
 from gaitsim.analysis.gaits import GAITS  # noqa: E402
+from gaitsim.atomic import replacing  # noqa: E402
 
 # Paper's footfall row order (Fig. 3): LF, LH, RF, RH; columns of the data are LF, RF, LH, RH.
 ROW_ORDER = (("LF", 0), ("LH", 2), ("RF", 1), ("RH", 3))

@@ -42,9 +42,9 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 
 import yaml
 
+from gaitsim.atomic import write_text_atomic
 from gaitsim.config import (ConfigError, EpisodeConfig, _line_of, load_config, parse_override, read_yaml,
                             suggest)
-from gaitsim.atomic import write_text_atomic
 from gaitsim.provenance import file_digest, source_digest
 
 SWEEP_KEYS = ("base", "sweep", "report")
