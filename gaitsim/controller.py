@@ -81,37 +81,17 @@ class SpeedPath:
     def __init__(self, cfg: EpisodeConfig):
         self.fixed = {k: attrgetter(key)(cfg) for k, key in SHADOWED_KEY.items()}  # the cpg/pd value of each
         pts = cfg.speed_map
-        self.keys = pts[0].given() if pts else ()
-        self.points = [(p.speed, {k: getattr(p, k) for k in self.keys}) for p in pts]
+        given = [(field, key) for field, key in SPEED_FIELDS.items() if pts and getattr(pts[0], key) is not None]
+        self.keys = tuple(key for _, key in given)   # the speed parameters the speed_map gives
         self.base = _control_params(cfg, self.fixed)
-        # for __call__: where in ControlParams each given speed parameter goes, its value at each point,
-        # and the map's segments (lower point, upper point)
-        given = [(field, key) for field, key in SPEED_FIELDS.items() if key in self.keys]
+        # where in ControlParams each given speed parameter goes, its value at each point, the map's segments
         self._slots = tuple(ControlParams._fields.index(field) for field, _ in given)
-        self._values = [(p.speed, tuple(getattr(p, key) for _, key in given)) for p in pts]
+        self._values = [(p.speed, tuple(getattr(p, key) for key in self.keys)) for p in pts]
         self._segments = list(zip(self._values, self._values[1:]))
 
-    def parameters(self, speed: float) -> dict[str, float]:
-        """The seven speed parameters at ``speed``: those the speed_map gives, linear in speed between
-        its points (held beyond its ends); the rest from the ``cpg`` and ``pd`` sections."""
-        out = dict(self.fixed)
-        pts = self.points
-        if not pts:
-            return out
-        if speed <= pts[0][0]:
-            out.update(pts[0][1])
-            return out
-        for (v_lo, lo), (v_hi, hi) in zip(pts, pts[1:]):
-            if speed <= v_hi:
-                f = (speed - v_lo) / (v_hi - v_lo)
-                out.update({k: (1 - f) * lo[k] + f * hi[k] for k in self.keys})
-                return out
-        out.update(pts[-1][1])
-        return out
-
     def given_values(self, speed: float) -> tuple[float, ...]:
-        """The speed parameters the speed_map gives, at ``speed``, as ``parameters`` works them out
-        (the same arithmetic), in SPEED_FIELDS order."""
+        """The speed parameters the speed_map gives (``keys``) at ``speed``: linear in speed between its
+        points, held beyond its ends."""
         vals = self._values
         if speed <= vals[0][0]:
             return vals[0][1]
@@ -120,6 +100,14 @@ class SpeedPath:
                 f = (speed - v_lo) / (v_hi - v_lo)
                 return tuple([(1 - f) * a + f * b for a, b in zip(lo, hi)])
         return vals[-1][1]
+
+    def parameters(self, speed: float) -> dict[str, float]:
+        """The seven speed parameters at ``speed``: those the speed_map gives (``given_values``), the rest
+        from the ``cpg`` and ``pd`` sections."""
+        out = dict(self.fixed)
+        if self._values:
+            out.update(zip(self.keys, self.given_values(speed)))
+        return out
 
     def __call__(self, speed: float) -> ControlParams:
         if not self._values:

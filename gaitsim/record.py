@@ -48,13 +48,16 @@ class TraceBuffer:
     CHUNK = 4096
 
     def __init__(self):
-        self.n = 0
         self._rows: list[tuple] = []
         self._chunks: dict[str, list[np.ndarray]] = {k: [] for k in TRACES}
 
+    @property
+    def n(self) -> int:
+        """Samples taken so far."""
+        return sum(map(len, self._chunks["time"])) + len(self._rows)
+
     def add(self, row: tuple) -> None:
         self._rows.append(row)
-        self.n += 1
         if len(self._rows) == self.CHUNK:
             self._pack()
 

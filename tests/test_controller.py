@@ -151,9 +151,31 @@ def test_control_step_is_the_loop_over_the_legs_bit_for_bit(options):
         assert control_step(st, sen, p, 0.0005) == control_step_by_leg(st, sen, p, 0.0005)
 
 
+def speed_parameters_by_dict(cfg, speed):
+    """The speed path as it was first written, a dict per call: the readable reference for ``SpeedPath``."""
+    from operator import attrgetter
+    from gaitsim.config import SHADOWED_KEY
+    out = {k: attrgetter(key)(cfg) for k, key in SHADOWED_KEY.items()}
+    pts = cfg.speed_map
+    if not pts:
+        return out
+    keys = pts[0].given()
+    points = [(p.speed, {k: getattr(p, k) for k in keys}) for p in pts]
+    if speed <= points[0][0]:
+        out.update(points[0][1])
+        return out
+    for (v_lo, lo), (v_hi, hi) in zip(points, points[1:]):
+        if speed <= v_hi:
+            f = (speed - v_lo) / (v_hi - v_lo)
+            out.update({k: (1 - f) * lo[k] + f * hi[k] for k in keys})
+            return out
+    out.update(points[-1][1])
+    return out
+
+
 def test_speed_path_gives_the_parameters_of_its_readable_form_bit_for_bit():
-    """``SpeedPath(cfg)(v)`` (slots filled from precomputed points, as the episode loop asks) against
-    ``SpeedPath.parameters`` (a dict per call): below, on, between and beyond the shipped map's points."""
+    """``SpeedPath(cfg)(v)`` (slots filled from precomputed points, as the episode loop asks) and
+    ``SpeedPath.parameters`` against the dict-per-call form: below, on, between and beyond the shipped map's points."""
     import numpy as np
     from gaitsim.config import load_config
     from gaitsim.controller import SPEED_FIELDS, SpeedPath
@@ -162,8 +184,10 @@ def test_speed_path_gives_the_parameters_of_its_readable_form_bit_for_bit():
     path = SpeedPath(cfg)
     speeds = [p.speed for p in cfg.speed_map] + np.linspace(0.0, 3.5, 3001).tolist()
     for v in speeds:
-        sp = path.parameters(v)
+        sp = speed_parameters_by_dict(cfg, v)
+        assert path.parameters(v) == sp, v
         assert path(v) == path.base._replace(**{f: sp[k] for f, k in SPEED_FIELDS.items()}), v
     assert path(0.0).s != path(3.5).s   # the map does move the parameters
     bare = config_from_dict({})          # no speed_map: the cpg and pd values at every speed
     assert SpeedPath(bare)(1.0) == SpeedPath(bare)(2.0) == SpeedPath(bare).base
+    assert SpeedPath(bare).parameters(1.0) == speed_parameters_by_dict(bare, 1.0)
