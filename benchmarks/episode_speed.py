@@ -79,16 +79,17 @@ def replay_rate(cfg, hip_torque, knee_force) -> tuple[float, float]:
 
 def _save_without_fsync(res, path: Path) -> float:
     """Seconds to write with os.fsync made a no-op: the share of the write that is the fsync."""
+    import gaitsim.atomic as atomic
     import gaitsim.record as record
-    real = record.os.fsync
-    record.os.fsync = lambda fd: None
+    real = atomic.os.fsync
+    atomic.os.fsync = lambda fd: None
     attrs = res.attrs()
     try:
         t0 = time.perf_counter()
         record.write_episode(path, res.traces, attrs)
         return time.perf_counter() - t0
     finally:
-        record.os.fsync = real
+        atomic.os.fsync = real
 
 
 def _sweep_file(base: Path, duration: float, episodes: int, tmp: Path) -> Path:

@@ -7,14 +7,13 @@ the gait of the current stride is named (the swing-onset name of ``gait_timeline
 """
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from gaitsim import LEGS
 from gaitsim.analysis.kinematics import foot_positions, hip_positions, skeleton_of, to_world
+from gaitsim.atomic import replacing
 
 
 class AnimationError(ValueError):
@@ -127,17 +126,9 @@ def animate(path: str | Path, out: str | Path, start: float | None = None, durat
 
     movie = animation.FuncAnimation(fig, draw, frames=len(frame_times), blit=False)
     out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.stem}.", suffix=out.suffix, dir=out.parent)
-    os.close(fd)
     try:
-        movie.save(tmp, writer=writer, dpi=dpi)
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, out)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        with replacing(out, sync=False, suffix=out.suffix) as tmp:   # the writer reads the format off the suffix
+            movie.save(tmp, writer=writer, dpi=dpi)
     finally:
         plt.close(fig)
     return out

@@ -1,6 +1,6 @@
-"""Text and figure results written atomically: a temporary file in the target folder, then renamed
-onto the name, so a reader never sees half a table or figure and an interrupted write leaves the old
-file or none. (Episode files have their own, in gaitsim.record: built in memory, then the same rename.)
+"""Results written atomically: a temporary file in the target folder, then renamed onto the name, so a
+reader never sees half an episode file, table, figure or movie and an interrupted write leaves the old
+file or none (gaitsim.record, the report, the sweep's manifest, gaitsim.animation).
 
 Kept free of numpy, pandas and h5py so the sweep can import it at no cost.
 """
@@ -13,12 +13,12 @@ from pathlib import Path
 
 
 @contextlib.contextmanager
-def replacing(path: Path, sync: bool = True):
-    """A temporary file beside ``path`` (same folder, so the rename is atomic), with the permissions a
-    plain ``open`` would give; leaving the block without an error renames it onto ``path``
-    (after an fsync when ``sync``), with an error removes it."""
+def replacing(path: Path, sync: bool = True, suffix: str = ".tmp"):
+    """A temporary file beside ``path`` (same folder, so the rename is atomic; hidden, ending in
+    ``suffix``), with the permissions a plain ``open`` would give; leaving the block without an error
+    renames it onto ``path`` (after an fsync when ``sync``), with an error removes it."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=path.parent)
     try:
         mask = os.umask(0)
         os.umask(mask)

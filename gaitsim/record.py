@@ -1,21 +1,20 @@
 """Trace buffers and the HDF5 episode file (layout documented in docs/hdf5.md).
 
 Files are written atomically: built in memory, written to a temporary file in the target
-folder, fsynced, then ``os.replace``d onto the final name, so a reader never sees a
+folder, fsynced, then renamed onto the final name (gaitsim.atomic), so a reader never sees a
 half-written result and a failed write (full disk, Ctrl-C) leaves nothing behind.
 """
 from __future__ import annotations
 
 import io
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import h5py
 import numpy as np
 
 from gaitsim import LEGS
+from gaitsim.atomic import replacing
 
 # name -> (per-leg?, dtype, unit, description)
 TRACES = {
@@ -81,12 +80,6 @@ class EpisodeWriteError(OSError):
         return self.strerror or super().__str__()
 
 
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
 def _reason(exc: OSError) -> str:
     return exc.strerror or str(exc) or type(exc).__name__
 
@@ -127,21 +120,11 @@ def write_episode(path: str | Path, traces: dict[str, np.ndarray], attrs: dict) 
         raise EpisodeWriteError(exc.errno, f"cannot create folder {path.parent}: {_reason(exc)}") from None
     if path.is_dir():
         raise EpisodeWriteError(21, f"cannot write {path}: it is a folder")
-    tmp = None
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        with os.fdopen(fd, "wb") as fh:
-            os.fchmod(fh.fileno(), 0o666 & ~_umask())  # mkstemp makes it 0600; a result is a normal file
-            fh.write(image)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-        tmp = None
+        with replacing(path) as tmp:
+            tmp.write_bytes(image)
     except OSError as exc:
         raise EpisodeWriteError(exc.errno, f"cannot write {path}: {_reason(exc)}") from None
-    finally:
-        if tmp is not None:
-            Path(tmp).unlink(missing_ok=True)
     return path
 
 

@@ -194,11 +194,11 @@ def test_read_only_folder(tmp_path):
 
 
 def test_full_disk_is_a_clear_error_and_leaves_nothing(tmp_path, monkeypatch):
-    import gaitsim.record
+    import gaitsim.atomic
 
     def full(fd):
         raise OSError(errno.ENOSPC, "No space left on device")
-    monkeypatch.setattr(gaitsim.record.os, "fsync", full)
+    monkeypatch.setattr(gaitsim.atomic.os, "fsync", full)
     out = tmp_path / "x.h5"
     code, stdout, err = invoke("run", SMOKE, "--set", "duration=0.3", "--out", out)
     assert code == 1

@@ -422,11 +422,11 @@ def test_manifest_write_is_atomic(tmp_path, monkeypatch):
 
 def test_episode_write_is_atomic(tmp_path, monkeypatch):
     cfg = load_config(SMOKE, ["duration=0.2"])
-    import gaitsim.record
+    import gaitsim.atomic
 
     def broken(*a, **k):
         raise OSError(28, "No space left on device")
-    monkeypatch.setattr(gaitsim.record.os, "replace", broken)
+    monkeypatch.setattr(gaitsim.atomic.os, "replace", broken)
     outcome = run_one(cfg, tmp_path / "e.h5")
     assert outcome["status"] == "error" and "No space left" in outcome["reason"]
     assert not list(tmp_path.iterdir())
