@@ -538,3 +538,13 @@ def test_longest_episodes_run_first_and_the_manifest_keeps_the_grid_order(tmp_pa
     df = run_sweep(path, out=tmp_path / "out", executor="serial", progress=False)
     assert ran == [0.6, 0.4, 0.2]
     assert list(df.episode) == ["duration=0.2", "duration=0.6", "duration=0.4"]
+
+
+def test_config_text_is_what_pure_python_pyyaml_writes():
+    """Episode files are named by the hash of the config's YAML text (config_hash), and the text is in
+    every HDF5 file: the faster libyaml emitter must write the same text, or finished episodes would be
+    run again under new names."""
+    import yaml
+    for ep in load_sweep(ROOT / "configs" / "paper.yaml").episodes:
+        cfg = ep.config
+        assert cfg.to_yaml() == yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False), ep.name
