@@ -58,6 +58,9 @@ class PDConfig(_Strict):
                               length_target=0.190, length_kp=1970.0, length_kd=40.0)
     hip_reference: Literal["torso", "vertical"] = Field(
         "torso", description="hip angle the hip PD servoes: joint angle (torso) or leg angle from the vertical")
+    stance_push_only: bool = Field(
+        False, description="clip the stance knee force at 0 N: the stance leg a compression spring that pushes "
+                           "and never pulls (the paper's 'passive compression spring'); a probe, off in the model")
 
 
 class CPGConfig(_Strict):

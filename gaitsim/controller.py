@@ -66,6 +66,7 @@ class ControlParams(NamedTuple):
     st_len: float
     st_len_kp: float
     st_len_kd: float
+    st_push_only: bool = False   # stance knee force clipped at 0 (pd.stance_push_only)
 
 
 # ControlParams field <- speed parameter (gaitsim.config.SPEED_PARAMETERS): the fields that vary with speed
@@ -135,6 +136,7 @@ def _control_params(cfg: EpisodeConfig, sp: dict[str, float]) -> ControlParams:
         sw_len=sp["swing_length_target"], sw_len_kp=sp["swing_length_kp"], sw_len_kd=sw.length_kd,
         st_hip=sp["stance_hip_target"], st_hip_kp=sp["stance_hip_kp"], st_hip_kd=st.hip_kd,
         st_len=st.length_target, st_len_kp=sp["stance_length_kp"], st_len_kd=st.length_kd,
+        st_push_only=cfg.pd.stance_push_only,
     )
 
 
@@ -178,5 +180,6 @@ def control_step(state: ControllerState, sen: Sensors, p: ControlParams, dt: flo
             forces.append(p.sw_len_kp * (p.sw_len - n) - p.sw_len_kd * nr)
         else:
             torques.append(p.st_hip_kp * (p.st_hip - h) - p.st_hip_kd * hr)
-            forces.append(p.st_len_kp * (p.st_len - n) - p.st_len_kd * nr)
+            f = p.st_len_kp * (p.st_len - n) - p.st_len_kd * nr
+            forces.append(0.0 if f < 0.0 and p.st_push_only else f)
     return ControllerState(cpg, load), Command(tuple(torques), tuple(forces), swing)

@@ -40,6 +40,21 @@ def test_pd_follows_phase():
     assert all(f < 0 for f in cmd.knee_force)     # retract towards 0.117 m
 
 
+def test_a_push_only_stance_leg_never_pulls_and_the_swing_leg_still_does():
+    """pd.stance_push_only clips the stance knee force at 0 N: a leg stretched past its stance length
+    (or extending fast) is not pulled back; the swing leg's retraction is untouched."""
+    stance = ControllerState(CPGState((1.0,) * 4, (-1.0,) * 4, (0.0,) * 4, (0.0,) * 4), (0.0,) * 4)
+    swing = ControllerState(CPGState((-1.0,) * 4, (1.0,) * 4, (0.0,) * 4, (0.0,) * 4), (0.0,) * 4)
+    for push_only in (False, True):
+        p = control_params(config_from_dict({"pd": {"stance_push_only": push_only}}), 1.1)
+        _, long_stance = control_step(stance, sensors(length=0.20), p, 0.001)     # 1 cm past 0.190 m
+        _, short_stance = control_step(stance, sensors(length=0.15), p, 0.001)
+        _, swung = control_step(swing, sensors(length=0.15), p, 0.001)
+        assert all(f == 0.0 for f in long_stance.knee_force) if push_only else all(f < 0 for f in long_stance.knee_force)
+        assert all(f > 0 for f in short_stance.knee_force)
+        assert all(f < 0 for f in swung.knee_force)
+
+
 def test_hip_pd_reference_torso_or_vertical():
     """The hip PD servoes the joint angle (default) or the leg angle from the vertical (hip - pitch)."""
     stance = ControllerState(CPGState((1.0,) * 4, (-1.0,) * 4, (0.0,) * 4, (0.0,) * 4), (0.0,) * 4)
@@ -125,6 +140,8 @@ def control_step_by_leg(state, sen, p, dt):
         else:
             tq = p.st_hip_kp * (p.st_hip - hip) - p.st_hip_kd * hip_rate
             fk = p.st_len_kp * (p.st_len - sen.length[i]) - p.st_len_kd * sen.length_rate[i]
+            if p.st_push_only:
+                fk = max(fk, 0.0)
         torques.append(tq)
         forces.append(fk)
         swing.append(sw)
@@ -133,7 +150,7 @@ def control_step_by_leg(state, sen, p, dt):
 
 @pytest.mark.parametrize("options", [
     {}, {"feedback": {"hip_reference": "vertical", "load_filter_tau": 0.005},
-         "pd": {"hip_reference": "vertical"}}])
+         "pd": {"hip_reference": "vertical"}}, {"pd": {"stance_push_only": True}}])
 def test_control_step_is_the_loop_over_the_legs_bit_for_bit(options):
     """Random sensor readings and states, both hip references, raw and filtered loads."""
     import numpy as np
