@@ -23,18 +23,21 @@ LEG_COLOURS = {"LF": "tab:blue", "LH": "tab:cyan", "RF": "tab:red", "RH": "tab:o
 GAIT_COLOURS = dict(zip(GAITS + ("none",), plt.get_cmap("tab10").colors))
 
 
-# what makes two saves of the same figure differ byte for byte: the SVG's date and its random element ids
+# what makes two saves of the same figure differ byte for byte: the SVG's date and its random element ids;
+# and from one machine to another its glyph outlines, whose ids are the font file's glyph indices (matplotlib's
+# own DejaVu Sans and a system's number the minus sign differently, and font_manager may find either). The
+# SVG keeps its text as text instead: no outlines, and a figure's labels stay editable in a vector editor.
 STABLE_METADATA = {"svg": {"Date": None}, "pdf": {"CreationDate": None}}
-SVG_HASH_SALT = "gaitsim"
+SVG_RC = {"svg.hashsalt": "gaitsim", "svg.fonttype": "none"}
 
 
 def save(fig, path: Path, formats=("png", "svg")) -> list[Path]:
     """Write the figure in each format, atomically (gaitsim.atomic) and reproducibly (the same figure
-    gives the same bytes: no date, fixed SVG ids)."""
+    gives the same bytes: no date, fixed SVG ids, SVG text as text)."""
     out = []
     for ext in formats:
         p = path.with_suffix("." + ext)
-        with replacing(p, sync=False) as tmp, plt.rc_context({"svg.hashsalt": SVG_HASH_SALT}):
+        with replacing(p, sync=False) as tmp, plt.rc_context(SVG_RC):
             fig.savefig(tmp, format=ext, dpi=130, bbox_inches="tight", metadata=STABLE_METADATA.get(ext))
         out.append(p)
     plt.close(fig)

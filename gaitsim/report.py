@@ -385,10 +385,13 @@ def _example_window(traces: dict, attrs: dict, gait: str, n_strides: int = 4):
 
 
 def typical_episode(cand: pd.DataFrame) -> pd.Series:
-    """The example of a gait: the purest steady episode, then the one nearest the gait's median speed."""
+    """The example of a gait: the purest steady episode, then the one nearest the gait's median speed, then the
+    first in the sweep's order. The median of an even count lies midway between two episodes, so ties are
+    common; they fall to the sweep's order (``cand``'s), not to the file names, which are config hashes and
+    change whenever the config schema gains a key. Offsets are compared to 1e-6 m/s for the same reason."""
     purity = cand.gait_strides / cand.strides.clip(lower=1)
-    off = (cand.speed - cand.speed.median()).abs()
-    return cand.assign(_p=-purity, _o=off).sort_values(["_p", "_o", "file"]).iloc[0]
+    off = (cand.speed - cand.speed.median()).abs().round(6)
+    return cand.assign(_p=-purity, _o=off).sort_values(["_p", "_o"], kind="stable").iloc[0]
 
 
 def set_probes_apart(df: pd.DataFrame, ramps: list[dict]) -> tuple[pd.DataFrame, pd.DataFrame, list[dict], int]:

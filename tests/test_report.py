@@ -170,6 +170,12 @@ def test_gait_example_is_the_purest_then_most_typical_episode():
                          "strides": [60, 60, 60, 60], "gait_strides": [60, 60, 60, 50]})
     assert typical_episode(cand).file == "b.h5"          # pure, and nearest the median speed (1.05)
     assert typical_episode(cand.iloc[[0, 3]]).file == "a.h5"   # purity first
+    # two pure episodes midway from the median of four (the main job's DS-walks at 0.23 m/s): the first in the
+    # sweep's order, whatever their file names (hashes of the config, which a new config key changes)
+    walks = pd.DataFrame({"file": ["z.h5", "y.h5", "x.h5", "a.h5"], "speed": [0.229791, 0.229630, 0.229866, 0.229851],
+                          "strides": [25, 24, 24, 25], "gait_strides": [25, 24, 24, 25]})
+    assert typical_episode(walks).file == "z.h5"
+    assert typical_episode(walks.iloc[[3, 1, 2, 0]]).file == "a.h5"
 
 
 def test_gait_example_window_may_use_the_last_strides():
