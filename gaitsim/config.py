@@ -16,7 +16,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model, model_validator
 
 # libyaml's emitter writes the text PyYAML's pure-Python one does (checked on all 5,543 episodes of the
-# shipped configs and studies; tests/test_config.py holds it to it) about 4x faster: a sweep dumps every
+# shipped configs and studies; tests/test_sweep.py holds it to it on paper.yaml) about 4x faster: a sweep dumps every
 # episode's config to name its file (gaitsim.sweep.config_hash). PyYAML built without libyaml falls back.
 YAML_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
