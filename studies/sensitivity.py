@@ -1,0 +1,103 @@
+"""Score `gaitsim sweep studies/sensitivity.yaml`: the shipped model with one fixed constant 10% off, per row.
+
+    python studies/sensitivity.py results/sensitivity [--follow-up results/sensitivity_bands] [--md OUT.md]
+
+Reads only the sweep's manifest.csv (each varied key is a swept column, empty where not varied). Per variant:
+the gait of every k2 > 0 episode, by target speed and seed ('~' before it: not steady; 'X': fell; '.': not run); how many of the
+nine gaits appear steadily; how many episodes keep the shipped model's gait, seed for seed; the k2 = 0 control's
+trots; the 3x3 rule's share (gaitsim.analysis.table.rule_share, steady episodes with both tilts measured).
+With ``--follow-up`` (studies/sensitivity_bands.yaml: more speeds and seeds where a gait was missing), two more
+columns: the gaits found in either folder, and those still missing.
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pandas as pd
+
+from gaitsim.analysis.gaits import GAITS
+from gaitsim.analysis.table import rule_share
+
+SHORT = {"trot": "T", "LS-walk": "LS", "DS-walk": "DS", "R-canter": "RC", "L-canter": "LC", "U-canter-1": "U1",
+         "U-canter-2": "U2", "RT-gallop": "RG", "LT-gallop": "LG"}
+GRID_KEYS = ("speed", "feedback.k2", "seed")
+SHIPPED_K2 = (0.0, 0.07)
+
+
+def variants(m: pd.DataFrame) -> pd.Series:
+    """Each row's variant, 'key=value' (or 'shipped'): the one varied column set in its block."""
+    keys = [c for c in m.columns if "." in c and c not in GRID_KEYS]   # swept config keys are dotted
+    def name(row) -> str:
+        for k in keys:
+            if pd.notna(row[k]):
+                return f"{k}={row[k]:g}"
+        k2 = row["feedback.k2"]
+        return "shipped" if any(abs(k2 - v) < 1e-12 for v in SHIPPED_K2) else f"feedback.k2={k2:g}"
+    return m.apply(name, axis=1)
+
+
+def label(row) -> str:
+    if row.status != "ok":
+        return {"fell": "X", "pending": ".", "interrupted": "."}.get(row.status, "!")
+    g = SHORT.get(row.gait, "?")
+    return g if row.steady else "~" + g
+
+
+def score(m: pd.DataFrame) -> pd.DataFrame:
+    m = m.assign(variant=variants(m), label=m.apply(label, axis=1)).sort_values(["speed", "seed"], kind="stable")
+    on, off = m[m["feedback.k2"] > 0], m[m["feedback.k2"] == 0]
+    shipped = on[on.variant == "shipped"].set_index(["speed", "seed"]).label
+    rows = []
+    for v in dict.fromkeys(m.variant):    # in the sweep's order
+        d, d0 = on[on.variant == v], off[off.variant == v]
+        steady = d[d.steady.astype(bool) & (d.status == "ok")]
+        same = (d.set_index(["speed", "seed"]).label == shipped.reindex(d.set_index(["speed", "seed"]).index))
+        n, k = rule_share(d[d.status == "ok"])
+        rows.append({
+            "variant": v,
+            "gaits, k2 > 0 (by target speed, then seed)": " | ".join(
+                " ".join(g.label) for _, g in d.groupby("speed", sort=True)),
+            "nine": f"{steady.gait.isin(GAITS).pipe(lambda s: steady.gait[s].nunique())}/9",
+            "missing": " ".join(SHORT[g] for g in GAITS if g not in set(steady.gait)) or "-",
+            "as shipped": f"{int(same.sum())}/{len(d)}" if len(shipped) else "-",
+            "k2 = 0 trots": f"{int(((d0.gait == 'trot') & (d0.status == 'ok')).sum())}/{len(d0)}" if len(d0) else "-",
+            "falls": int((d.status == "fell").sum() + (d0.status == "fell").sum()),
+            "3x3": f"{n}/{k} ({100 * n / max(k, 1):.0f}%)"})
+    return pd.DataFrame(rows)
+
+
+def steady_gaits(m: pd.DataFrame) -> pd.Series:
+    """Per variant, the set of gaits its steady k2 > 0 episodes show."""
+    d = m[(m["feedback.k2"] > 0) & m.steady.astype(bool) & (m.status == "ok")]
+    return d.groupby(variants(d)).gait.apply(set)
+
+
+def with_follow_up(table: pd.DataFrame, m: pd.DataFrame, follow_up: pd.DataFrame) -> pd.DataFrame:
+    """``table`` (score(m)) with the gaits of both folders together: how many of the nine, and which are missing."""
+    a, b = steady_gaits(m), steady_gaits(follow_up)
+    both = [a.get(v, set()) | b.get(v, set()) for v in table.variant]
+    return table.assign(**{"nine, with follow-up": [f"{len(u & set(GAITS))}/9" for u in both],
+                           "still missing": [" ".join(SHORT[g] for g in GAITS if g not in u) or "-" for u in both]})
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("folder", type=Path)
+    ap.add_argument("--follow-up", type=Path, help="a sweep folder of studies/sensitivity_bands.yaml")
+    ap.add_argument("--md", type=Path, help="also write the table as Markdown here")
+    args = ap.parse_args()
+    m = pd.read_csv(args.folder / "manifest.csv")
+    table = score(m)
+    if args.follow_up:
+        table = with_follow_up(table, m, pd.read_csv(args.follow_up / "manifest.csv"))
+    with pd.option_context("display.width", 250, "display.max_colwidth", 90, "display.max_rows", 100):
+        print(table.to_string(index=False))
+    if args.md:
+        lines = ["| " + " | ".join(table.columns) + " |", "|" + "---|" * len(table.columns)]
+        lines += ["| " + " | ".join(str(v).replace("|", "\\|") for v in r) + " |" for r in table.itertuples(index=False)]
+        args.md.write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,68 @@
+"""studies/sensitivity.py: each manifest row's variant, and the per-variant scores against the shipped model."""
+import sys
+
+import numpy as np
+import pandas as pd
+
+from tests.conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "studies"))
+import sensitivity  # noqa: E402
+
+
+def _manifest() -> pd.DataFrame:
+    """Two speeds x two seeds per variant: shipped, cpg.ta 10% up, k2 10% down (k2 > 0 rows), and k2 = 0 controls."""
+    rows = []
+    def add(ta, k2, gaits, status="ok", steady=True):
+        for (speed, seed), g in zip([(0.23, 0), (0.23, 1), (1.55, 0), (1.55, 1)], gaits):
+            tilts = {"LS-walk": ("up", "up"), "DS-walk": ("down", "down"), "trot": ("level", "level"),
+                     "R-canter": ("up", "level"), "L-canter": ("level", "level")}[g]   # the L-canter off its cell
+            rows.append({"speed": speed, "feedback.k2": k2, "seed": seed, "cpg.ta": ta, "status": status,
+                         "gait": g, "steady": steady, "tilt_pair1": tilts[0], "tilt_pair2": tilts[1]})
+    add(np.nan, 0.07, ["LS-walk", "DS-walk", "R-canter", "L-canter"])
+    add(np.nan, 0.0, ["trot"] * 4)
+    add(0.66, 0.07, ["LS-walk", "LS-walk", "trot", "L-canter"])
+    add(0.66, 0.0, ["trot", "trot", "trot", "R-canter"])
+    add(np.nan, 0.063, ["DS-walk", "DS-walk", "trot", "trot"])
+    return pd.DataFrame(rows)
+
+
+def test_each_row_is_named_by_the_key_its_block_varies():
+    names = sensitivity.variants(_manifest())
+    assert list(dict.fromkeys(names)) == ["shipped", "cpg.ta=0.66", "feedback.k2=0.063"]
+    assert (names == "shipped").sum() == 8      # k2 = 0.07 and the k2 = 0 control
+
+
+def test_scores_compare_seed_for_seed_with_the_shipped_model():
+    t = sensitivity.score(_manifest()).set_index("variant")
+    assert t.loc["shipped", "nine"] == "4/9" and t.loc["shipped", "k2 = 0 trots"] == "4/4"
+    assert t.loc["shipped", "3x3"] == "3/4 (75%)"             # the L-canter read level-level
+    ta = t.loc["cpg.ta=0.66"]
+    assert ta["as shipped"] == "2/4"                          # seed 0's LS-walk and seed 1's L-canter
+    assert ta["missing"] == "DS RC U1 U2 RG LG" and ta["nine"] == "3/9"
+    assert ta["k2 = 0 trots"] == "3/4"                        # a non-trot without feedback is reported
+    assert t.loc["feedback.k2=0.063", "k2 = 0 trots"] == "-"  # no control for the gain itself
+    assert t.loc["feedback.k2=0.063", "gaits, k2 > 0 (by target speed, then seed)"] == "DS DS | T T"
+
+
+def test_unsteady_fallen_and_pending_episodes_are_marked():
+    m = _manifest()
+    m.loc[0, "steady"], m.loc[1, "status"], m.loc[2, "status"] = False, "fell", "pending"
+    t = sensitivity.score(m).set_index("variant")
+    assert t.loc["shipped", "gaits, k2 > 0 (by target speed, then seed)"] == "~LS X | . LC"
+    assert t.loc["shipped", "falls"] == 1
+
+
+def test_a_folder_without_the_shipped_model_scores_no_seed_for_seed_match():
+    m = _manifest()
+    t = sensitivity.score(m[sensitivity.variants(m) != "shipped"]).set_index("variant")
+    assert (t["as shipped"] == "-").all() and t.loc["cpg.ta=0.66", "nine"] == "3/9"
+
+
+def test_the_follow_up_adds_the_gaits_it_found_to_the_variant_they_belong_to():
+    m = _manifest()
+    extra = m[sensitivity.variants(m) == "cpg.ta=0.66"].assign(gait="DS-walk")
+    t = sensitivity.with_follow_up(sensitivity.score(m), m, extra).set_index("variant")
+    assert t.loc["cpg.ta=0.66", "nine, with follow-up"] == "4/9"
+    assert t.loc["cpg.ta=0.66", "still missing"] == "RC U1 U2 RG LG"
+    assert t.loc["shipped", "nine, with follow-up"] == "4/9"             # nothing added where the follow-up has none
