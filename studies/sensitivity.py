@@ -1,13 +1,16 @@
 """Score `gaitsim sweep studies/sensitivity.yaml`: the shipped model with one fixed constant 10% off, per row.
 
     python studies/sensitivity.py results/sensitivity [--follow-up results/sensitivity_bands] [--md OUT.md]
+    python studies/sensitivity.py results/sensitivity_ramps --ramps [--md OUT.md]
 
 Reads only the sweep's manifest.csv (each varied key is a swept column, empty where not varied). Per variant:
 the gait of every k2 > 0 episode, by target speed and seed ('~' before it: not steady; 'X': fell; '.': not run); how many of the
 nine gaits appear steadily; how many episodes keep the shipped model's gait, seed for seed; the k2 = 0 control's
 trots; the 3x3 rule's share (gaitsim.analysis.table.rule_share, steady episodes with both tilts measured).
 With ``--follow-up`` (studies/sensitivity_bands.yaml: more speeds and seeds where a gait was missing), two more
-columns: the gaits found in either folder, and those still missing.
+columns: the gaits found in either folder, and those still missing. With ``--ramps`` (studies/sensitivity_ramps.yaml):
+per variant, each ramp's gaits held >= 5 strides in a row, whether they pass the paper's order (studies/scorecard.py's
+test) and the walk each deceleration ends in.
 """
 from __future__ import annotations
 
@@ -16,8 +19,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from gaitsim.analysis.gaits import GAITS
+from gaitsim.analysis.gaits import GAITS, follows
+from gaitsim.analysis.summary import final_walk
 from gaitsim.analysis.table import rule_share
+from scorecard import ACCEL_SEQUENCE, DECEL_SEQUENCE, established  # studies/ is the script's folder
 
 SHORT = {"trot": "T", "LS-walk": "LS", "DS-walk": "DS", "R-canter": "RC", "L-canter": "LC", "U-canter-1": "U1",
          "U-canter-2": "U2", "RT-gallop": "RG", "LT-gallop": "LG"}
@@ -81,14 +86,37 @@ def with_follow_up(table: pd.DataFrame, m: pd.DataFrame, follow_up: pd.DataFrame
                            "still missing": [" ".join(SHORT[g] for g in GAITS if g not in u) or "-" for u in both]})
 
 
+def ramp_score(m: pd.DataFrame, ramps: list[dict]) -> pd.DataFrame:
+    """One row per variant of a ramp sweep (``m`` its manifest, ``ramps`` report.collect's ramp records)."""
+    variant = dict(zip(m.file, variants(m)))
+    rows: dict[str, dict] = {}
+    for r in sorted(ramps, key=lambda r: (r["ramp_kind"] != "accel", r["seed"])):
+        v = variant.get(r["file"])
+        row = rows.setdefault(v, {"variant": v, "accel in order": 0, "decel in order": 0, "decel ends": []})
+        seq = established(r["timeline"]) if r["status"] == "ok" else []
+        kind = r["ramp_kind"]
+        row[f"{kind} seed {r['seed']}"] = " > ".join(SHORT.get(g, g) for g in seq) if r["status"] == "ok" else "X"
+        row[f"{kind} in order"] += follows(seq, ACCEL_SEQUENCE if kind == "accel" else DECEL_SEQUENCE)
+        if kind == "decel" and r["status"] == "ok":
+            row["decel ends"].append(SHORT.get(final_walk(r["timeline"]), "none"))
+    order = list(dict.fromkeys(variants(m)))
+    out = pd.DataFrame([rows[v] for v in order if v in rows])
+    return out.assign(**{"decel ends": out["decel ends"].str.join(" ")})
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("folder", type=Path)
     ap.add_argument("--follow-up", type=Path, help="a sweep folder of studies/sensitivity_bands.yaml")
+    ap.add_argument("--ramps", action="store_true", help="the folder is a ramp sweep (studies/sensitivity_ramps.yaml)")
     ap.add_argument("--md", type=Path, help="also write the table as Markdown here")
     args = ap.parse_args()
     m = pd.read_csv(args.folder / "manifest.csv")
-    table = score(m)
+    if args.ramps:
+        from gaitsim.report import collect
+        table = ramp_score(m, collect(args.folder)[1])
+    else:
+        table = score(m)
     if args.follow_up:
         table = with_follow_up(table, m, pd.read_csv(args.follow_up / "manifest.csv"))
     with pd.option_context("display.width", 250, "display.max_colwidth", 90, "display.max_rows", 100):

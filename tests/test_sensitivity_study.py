@@ -66,3 +66,23 @@ def test_the_follow_up_adds_the_gaits_it_found_to_the_variant_they_belong_to():
     assert t.loc["cpg.ta=0.66", "nine, with follow-up"] == "4/9"
     assert t.loc["cpg.ta=0.66", "still missing"] == "RC U1 U2 RG LG"
     assert t.loc["shipped", "nine, with follow-up"] == "4/9"             # nothing added where the follow-up has none
+
+
+def _timeline(*runs):
+    return [{"gait": g, "speed_target": 1.0} for g, n in runs for _ in range(n)]
+
+
+def test_ramps_are_scored_per_variant_by_the_gaits_they_hold_five_strides():
+    m = pd.DataFrame({"file": ["a.h5", "b.h5", "c.h5", "d.h5"], "feedback.k2": [0.07] * 4,
+                      "cpg.ta": [np.nan, np.nan, 0.66, 0.66], "speed": ["{}"] * 4})
+    up = _timeline(("LS-walk", 6), ("trot", 9), ("R-canter", 5), ("RT-gallop", 8))
+    skip = _timeline(("DS-walk", 6), ("trot", 9), ("R-canter", 4), ("U-canter-2", 8))   # a 4-stride canter is not held
+    down = _timeline(("RT-gallop", 6), ("R-canter", 6), ("trot", 9), ("DS-walk", 5))
+    ramps = [{"file": f, "seed": 0, "ramp_kind": k, "status": "ok", "timeline": t}
+             for f, k, t in [("a.h5", "accel", up), ("b.h5", "decel", down), ("c.h5", "accel", skip),
+                             ("d.h5", "decel", down[:-5])]]
+    t = sensitivity.ramp_score(m, ramps).set_index("variant")
+    assert t.loc["shipped", "accel seed 0"] == "LS > T > RC > RG" and t.loc["shipped", "accel in order"] == 1
+    assert t.loc["shipped", "decel in order"] == 1 and t.loc["shipped", "decel ends"] == "DS"
+    assert t.loc["cpg.ta=0.66", "accel seed 0"] == "DS > T > U2" and t.loc["cpg.ta=0.66", "accel in order"] == 0
+    assert t.loc["cpg.ta=0.66", "decel in order"] == 0 and t.loc["cpg.ta=0.66", "decel ends"] == "none"
