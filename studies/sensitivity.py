@@ -31,12 +31,17 @@ SHIPPED_K2 = (0.0, 0.07)
 
 
 def variants(m: pd.DataFrame) -> pd.Series:
-    """Each row's variant, 'key=value' (or 'shipped'): the one varied column set in its block."""
+    """Each row's variant: 'key=value' for the one varied column set in its block, 'shipped', or 'joint N' for a row
+    of studies/sensitivity_joint.yaml that sets several (N numbers the draws in the order they first appear; a draw's
+    k2 = 0 control gets its number, as k2 is not part of the draw's identity)."""
     keys = [c for c in m.columns if "." in c and c not in GRID_KEYS]   # swept config keys are dotted
+    draws: dict[tuple, int] = {}
     def name(row) -> str:
-        for k in keys:
-            if pd.notna(row[k]):
-                return f"{k}={row[k]:g}"
+        varied = [k for k in keys if pd.notna(row[k])]
+        if len(varied) > 1:
+            return f"joint {draws.setdefault(tuple(row[k] for k in varied), len(draws) + 1)}"
+        if varied:
+            return f"{varied[0]}={row[varied[0]]:g}"
         k2 = row["feedback.k2"]
         return "shipped" if any(abs(k2 - v) < 1e-12 for v in SHIPPED_K2) else f"feedback.k2={k2:g}"
     return m.apply(name, axis=1)

@@ -86,3 +86,10 @@ def test_ramps_are_scored_per_variant_by_the_gaits_they_hold_five_strides():
     assert t.loc["shipped", "decel in order"] == 1 and t.loc["shipped", "decel ends"] == "DS"
     assert t.loc["cpg.ta=0.66", "accel seed 0"] == "DS > T > U2" and t.loc["cpg.ta=0.66", "accel in order"] == 0
     assert t.loc["cpg.ta=0.66", "decel in order"] == 0 and t.loc["cpg.ta=0.66", "decel ends"] == "none"
+
+
+def test_a_row_that_varies_several_constants_is_a_numbered_draw_shared_with_its_control():
+    m = pd.DataFrame({"speed": [1.0] * 4, "seed": [0] * 4, "feedback.k2": [0.07, 0.0, 0.072, 0.0],
+                      "cpg.ta": [np.nan, np.nan, 0.61, 0.61], "cpg.b": [np.nan, np.nan, -0.79, -0.79]})
+    m = pd.concat([m, m.iloc[2:].assign(**{"cpg.ta": 0.59})], ignore_index=True)
+    assert list(sensitivity.variants(m)) == ["shipped", "shipped", "joint 1", "joint 1", "joint 2", "joint 2"]
