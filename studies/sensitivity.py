@@ -68,7 +68,7 @@ def score(m: pd.DataFrame) -> pd.DataFrame:
             "variant": v,
             "gaits, k2 > 0 (by target speed, then seed)": " | ".join(
                 " ".join(g.label) for _, g in d.groupby("speed", sort=True)),
-            "nine": f"{steady.gait.isin(GAITS).pipe(lambda s: steady.gait[s].nunique())}/9",
+            "nine": f"{steady.gait[steady.gait.isin(GAITS)].nunique()}/9",
             "missing": " ".join(SHORT[g] for g in GAITS if g not in set(steady.gait)) or "-",
             "as shipped": f"{int(same.sum())}/{len(d)}" if len(shipped) else "-",
             "k2 = 0 trots": f"{int(((d0.gait == 'trot') & (d0.status == 'ok')).sum())}/{len(d0)}" if len(d0) else "-",
@@ -78,9 +78,10 @@ def score(m: pd.DataFrame) -> pd.DataFrame:
 
 
 def steady_gaits(m: pd.DataFrame) -> pd.Series:
-    """Per variant, the set of gaits its steady k2 > 0 episodes show."""
-    d = m[(m["feedback.k2"] > 0) & m.steady.astype(bool) & (m.status == "ok")]
-    return d.groupby(variants(d)).gait.apply(set)
+    """Per variant, the set of gaits its steady k2 > 0 episodes show (variants named on the whole manifest, so a
+    draw's number is the one score() gives it)."""
+    keep = (m["feedback.k2"] > 0) & m.steady.astype(bool) & (m.status == "ok")
+    return m[keep].gait.groupby(variants(m)[keep]).apply(set)
 
 
 def with_follow_up(table: pd.DataFrame, m: pd.DataFrame, follow_up: pd.DataFrame) -> pd.DataFrame:
@@ -93,7 +94,8 @@ def with_follow_up(table: pd.DataFrame, m: pd.DataFrame, follow_up: pd.DataFrame
 
 def ramp_score(m: pd.DataFrame, ramps: list[dict]) -> pd.DataFrame:
     """One row per variant of a ramp sweep (``m`` its manifest, ``ramps`` report.collect's ramp records)."""
-    variant = dict(zip(m.file, variants(m)))
+    names = variants(m)
+    variant = dict(zip(m.file, names))
     rows: dict[str, dict] = {}
     for r in sorted(ramps, key=lambda r: (r["ramp_kind"] != "accel", r["seed"])):
         v = variant.get(r["file"])
@@ -104,7 +106,7 @@ def ramp_score(m: pd.DataFrame, ramps: list[dict]) -> pd.DataFrame:
         row[f"{kind} in order"] += follows(seq, ACCEL_SEQUENCE if kind == "accel" else DECEL_SEQUENCE)
         if kind == "decel" and r["status"] == "ok":
             row["decel ends"].append(SHORT.get(final_walk(r["timeline"]), "none"))
-    order = list(dict.fromkeys(variants(m)))
+    order = list(dict.fromkeys(names))
     out = pd.DataFrame([rows[v] for v in order if v in rows])
     return out.assign(**{"decel ends": out["decel ends"].str.join(" ")})
 
