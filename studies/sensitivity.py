@@ -30,16 +30,17 @@ GRID_KEYS = ("speed", "feedback.k2", "seed")
 SHIPPED_K2 = (0.0, 0.07)
 
 
-def variants(m: pd.DataFrame) -> pd.Series:
+def variants(m: pd.DataFrame, draws: dict | None = None) -> pd.Series:
     """Each row's variant: 'key=value' for the one varied column set in its block, 'shipped', or 'joint N' for a row
     of studies/sensitivity_joint.yaml that sets several (N numbers the draws in the order they first appear; a draw's
-    k2 = 0 control gets its number, as k2 is not part of the draw's identity)."""
+    k2 = 0 control gets its number, as k2 is not part of the draw's identity). ``draws`` (values -> N, filled in here)
+    carries the numbering over to another folder's manifest: a follow-up's draw gets the number of the same values."""
     keys = [c for c in m.columns if "." in c and c not in GRID_KEYS]   # swept config keys are dotted
-    draws: dict[tuple, int] = {}
+    draws = {} if draws is None else draws
     def name(row) -> str:
         varied = [k for k in keys if pd.notna(row[k])]
         if len(varied) > 1:
-            return f"joint {draws.setdefault(tuple(row[k] for k in varied), len(draws) + 1)}"
+            return f"joint {draws.setdefault(tuple((k, row[k]) for k in varied), len(draws) + 1)}"
         if varied:
             return f"{varied[0]}={row[varied[0]]:g}"
         k2 = row["feedback.k2"]
@@ -77,16 +78,18 @@ def score(m: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def steady_gaits(m: pd.DataFrame) -> pd.Series:
-    """Per variant, the set of gaits its steady k2 > 0 episodes show (variants named on the whole manifest, so a
-    draw's number is the one score() gives it)."""
+def steady_gaits(m: pd.DataFrame, draws: dict) -> pd.Series:
+    """Per variant, the set of gaits its steady k2 > 0 episodes show (variants named on the whole manifest with the
+    numbering ``draws``, so a draw's number is the one score() gives it)."""
     keep = (m["feedback.k2"] > 0) & m.steady.astype(bool) & (m.status == "ok")
-    return m[keep].gait.groupby(variants(m)[keep]).apply(set)
+    return m[keep].gait.groupby(variants(m, draws)[keep]).apply(set)
 
 
 def with_follow_up(table: pd.DataFrame, m: pd.DataFrame, follow_up: pd.DataFrame) -> pd.DataFrame:
     """``table`` (score(m)) with the gaits of both folders together: how many of the nine, and which are missing."""
-    a, b = steady_gaits(m), steady_gaits(follow_up)
+    draws: dict = {}
+    a = steady_gaits(m, draws)
+    b = steady_gaits(follow_up, draws)   # the same values, the same number
     both = [a.get(v, set()) | b.get(v, set()) for v in table.variant]
     return table.assign(**{"nine, with follow-up": [f"{len(u & set(GAITS))}/9" for u in both],
                            "still missing": [" ".join(SHORT[g] for g in GAITS if g not in u) or "-" for u in both]})

@@ -93,3 +93,13 @@ def test_a_row_that_varies_several_constants_is_a_numbered_draw_shared_with_its_
                       "cpg.ta": [np.nan, np.nan, 0.61, 0.61], "cpg.b": [np.nan, np.nan, -0.79, -0.79]})
     m = pd.concat([m, m.iloc[2:].assign(**{"cpg.ta": 0.59})], ignore_index=True)
     assert list(sensitivity.variants(m)) == ["shipped", "shipped", "joint 1", "joint 1", "joint 2", "joint 2"]
+
+
+def test_a_follow_up_draw_is_matched_by_its_values_not_by_where_it_comes():
+    def draw(ta, gait, speed):
+        return {"speed": speed, "seed": 0, "feedback.k2": 0.07, "cpg.ta": ta, "cpg.b": -0.8, "status": "ok",
+                "gait": gait, "steady": True, "tilt_pair1": "level", "tilt_pair2": "level"}
+    m = pd.DataFrame([draw(0.61, "trot", 1.0), draw(0.59, "trot", 1.0)])
+    follow_up = pd.DataFrame([draw(0.59, "L-canter", 1.6)])            # draw 2 of m, first here
+    t = sensitivity.with_follow_up(sensitivity.score(m), m, follow_up).set_index("variant")
+    assert t.loc["joint 2", "nine, with follow-up"] == "2/9" and t.loc["joint 1", "nine, with follow-up"] == "1/9"
