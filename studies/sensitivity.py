@@ -19,15 +19,18 @@ from pathlib import Path
 
 import pandas as pd
 
+from gaitsim import load_config
 from gaitsim.analysis.gaits import GAITS, follows
 from gaitsim.analysis.summary import final_walk
 from gaitsim.analysis.table import rule_share
-from scorecard import ACCEL_SEQUENCE, DECEL_SEQUENCE, established  # studies/ is the script's folder
+from gaitsim.atomic import write_text_atomic
+from quick import MODEL  # studies/ is the script's folder
+from scorecard import ACCEL_SEQUENCE, DECEL_SEQUENCE, established
 
 SHORT = {"trot": "T", "LS-walk": "LS", "DS-walk": "DS", "R-canter": "RC", "L-canter": "LC", "U-canter-1": "U1",
          "U-canter-2": "U2", "RT-gallop": "RG", "LT-gallop": "LG"}
 GRID_KEYS = ("speed", "feedback.k2", "seed")
-SHIPPED_K2 = (0.0, 0.07)
+SHIPPED_K2 = (0.0, load_config(MODEL).feedback.k2)   # the control and the shipped gain: not a variant
 
 
 def variants(m: pd.DataFrame, draws: dict | None = None) -> pd.Series:
@@ -134,7 +137,7 @@ def main() -> None:
     if args.md:
         lines = ["| " + " | ".join(table.columns) + " |", "|" + "---|" * len(table.columns)]
         lines += ["| " + " | ".join(str(v).replace("|", "\\|") for v in r) + " |" for r in table.itertuples(index=False)]
-        args.md.write_text("\n".join(lines) + "\n")
+        write_text_atomic(args.md, "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":
