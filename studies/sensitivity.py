@@ -1,6 +1,6 @@
 """Score `gaitsim sweep studies/sensitivity.yaml`: the shipped model with one fixed constant 10% off, per row.
 
-    python studies/sensitivity.py results/sensitivity [--follow-up results/sensitivity_bands] [--md OUT.md]
+    python studies/sensitivity.py results/sensitivity [--follow-up results/sensitivity_bands] [--speed] [--md OUT.md]
     python studies/sensitivity.py results/sensitivity_ramps --ramps [--md OUT.md]
 
 Reads only the sweep's manifest.csv (each varied key is a swept column, empty where not varied). Per variant:
@@ -10,11 +10,13 @@ trots; the 3x3 rule's share (gaitsim.analysis.table.rule_share, steady episodes 
 With ``--follow-up`` (studies/sensitivity_bands.yaml: more speeds and seeds where a gait was missing), two more
 columns: the gaits found in either folder, and those still missing. With ``--ramps`` (studies/sensitivity_ramps.yaml):
 per variant, each ramp's gaits held >= 5 strides in a row, whether they pass the paper's order (studies/scorecard.py's
-test) and the walk each deceleration ends in.
+test) and the walk each deceleration ends in. With ``--speed``, the k2 = 0 control's measured speed over the shipped
+model's (studies/sensitivity_speed_path.yaml moves every target's speed).
 """
 from __future__ import annotations
 
 import argparse
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -30,18 +32,25 @@ from scorecard import ACCEL_SEQUENCE, DECEL_SEQUENCE, established
 SHORT = {"trot": "T", "LS-walk": "LS", "DS-walk": "DS", "R-canter": "RC", "L-canter": "LC", "U-canter-1": "U1",
          "U-canter-2": "U2", "RT-gallop": "RG", "LT-gallop": "LG"}
 GRID_KEYS = ("speed", "feedback.k2", "seed")
-SHIPPED_K2 = (0.0, load_config(MODEL).feedback.k2)   # the control and the shipped gain: not a variant
+SHIPPED = load_config(MODEL)
+SHIPPED_K2 = (0.0, SHIPPED.feedback.k2)   # the control and the shipped gain: not a variant
+SPEED_PATH_KEY = re.compile(r"speed_map\.(\d+)\.(\w+)$")   # studies/sensitivity_speed_path.yaml's keys
 
 
 def variants(m: pd.DataFrame, draws: dict | None = None) -> pd.Series:
-    """Each row's variant: 'key=value' for the one varied column set in its block, 'shipped', or 'joint N' for a row
-    of studies/sensitivity_joint.yaml that sets several (N numbers the draws in the order they first appear; a draw's
-    k2 = 0 control gets its number, as k2 is not part of the draw's identity). ``draws`` (values -> N, filled in here)
-    carries the numbering over to another folder's manifest: a follow-up's draw gets the number of the same values."""
+    """Each row's variant: 'key=value' for the one varied column set in its block, 'shipped', 'speed_map.KEY xF' for
+    a row of studies/sensitivity_speed_path.yaml (one speed parameter times F at every speed_map point), or 'joint N'
+    for a row of studies/sensitivity_joint*.yaml that sets several constants (N numbers the draws in the order they
+    first appear; a draw's k2 = 0 control gets its number, as k2 is not part of the draw's identity). ``draws``
+    (values -> N, filled in here) carries the numbering over to another folder's manifest: a follow-up's draw gets
+    the number of the same values."""
     keys = [c for c in m.columns if "." in c and c not in GRID_KEYS]   # swept config keys are dotted
     draws = {} if draws is None else draws
     def name(row) -> str:
         varied = [k for k in keys if pd.notna(row[k])]
+        path = speed_path_variant(row, varied)
+        if path:
+            return path
         if len(varied) > 1:
             return f"joint {draws.setdefault(tuple((k, row[k]) for k in varied), len(draws) + 1)}"
         if varied:
@@ -49,6 +58,29 @@ def variants(m: pd.DataFrame, draws: dict | None = None) -> pd.Series:
         k2 = row["feedback.k2"]
         return "shipped" if any(abs(k2 - v) < 1e-12 for v in SHIPPED_K2) else f"feedback.k2={k2:g}"
     return m.apply(name, axis=1)
+
+
+def speed_path_variant(row, varied: list[str]) -> str | None:
+    """'speed_map.KEY xF' when ``varied`` is one speed parameter at every point, each the shipped value times F."""
+    found = [SPEED_PATH_KEY.match(k) for k in varied]
+    if not found or not all(found) or len({f.group(2) for f in found}) != 1 or len(found) != len(SHIPPED.speed_map):
+        return None
+    key = found[0].group(2)
+    factors = {round(row[k] / getattr(SHIPPED.speed_map[int(f.group(1))], key), 3) for k, f in zip(varied, found)}
+    if len(factors) != 1:
+        return None
+    return f"speed_map.{key} x{factors.pop():g}"
+
+
+def speed_factor(m: pd.DataFrame) -> pd.Series:
+    """Per variant, the k2 = 0 control's measured speed over the shipped model's at the same target and seed: the
+    median and range (a speed-path variant moves every target's speed; the fixed constants move it a little)."""
+    m = m.assign(variant=variants(m))
+    off = m[(m["feedback.k2"] == 0) & (m.status == "ok")].set_index(["speed", "seed"])
+    shipped = off[off.variant == "shipped"].measured_speed
+    ratio = off.measured_speed / shipped.reindex(off.index).to_numpy()
+    return ratio.groupby(off.variant.to_numpy()).apply(
+        lambda r: f"{r.median():.2f} ({r.min():.2f}-{r.max():.2f})" if r.notna().any() else "-")
 
 
 def label(row) -> str:
@@ -122,6 +154,8 @@ def main() -> None:
     ap.add_argument("folder", type=Path)
     ap.add_argument("--follow-up", type=Path, help="a sweep folder of studies/sensitivity_bands.yaml")
     ap.add_argument("--ramps", action="store_true", help="the folder is a ramp sweep (studies/sensitivity_ramps.yaml)")
+    ap.add_argument("--speed", action="store_true",
+                    help="add the k2 = 0 control's measured speed over the shipped model's (median, range)")
     ap.add_argument("--md", type=Path, help="also write the table as Markdown here")
     args = ap.parse_args()
     m = pd.read_csv(args.folder / "manifest.csv")
@@ -130,6 +164,8 @@ def main() -> None:
         table = ramp_score(m, collect(args.folder)[1])
     else:
         table = score(m)
+        if args.speed:
+            table = table.assign(**{"speed x (k2 = 0)": table.variant.map(speed_factor(m)).fillna("-")})
     if args.follow_up:
         table = with_follow_up(table, m, pd.read_csv(args.follow_up / "manifest.csv"))
     with pd.option_context("display.width", 250, "display.max_colwidth", 90, "display.max_rows", 100):

@@ -103,3 +103,29 @@ def test_a_follow_up_draw_is_matched_by_its_values_not_by_where_it_comes():
     follow_up = pd.DataFrame([draw(0.59, "L-canter", 1.6)])            # draw 2 of m, first here
     t = sensitivity.with_follow_up(sensitivity.score(m), m, follow_up).set_index("variant")
     assert t.loc["joint 2", "nine, with follow-up"] == "2/9" and t.loc["joint 1", "nine, with follow-up"] == "1/9"
+
+
+def _speed_path_row(key: str, factor: float, **extra) -> dict:
+    """A row of studies/sensitivity_speed_path.yaml: ``key`` times ``factor`` at every speed_map point."""
+    points = sensitivity.SHIPPED.speed_map
+    return {**{f"speed_map.{i}.{key}": getattr(p, key) * factor for i, p in enumerate(points)}, **extra}
+
+
+def test_a_speed_parameter_scaled_at_every_point_is_named_by_its_factor():
+    base = {"speed": 1.0, "seed": 0, "feedback.k2": 0.07}
+    rows = [_speed_path_row("stance_hip_kp", 0.9, **base), _speed_path_row("s", 1.1, **base),
+            {**_speed_path_row("s", 1.1, **base), "speed_map.0.s": 1.71}]      # one point not scaled: a draw
+    names = list(sensitivity.variants(pd.DataFrame(rows)))
+    assert names == ["speed_map.stance_hip_kp x0.9", "speed_map.s x1.1", "joint 1"]
+
+
+def test_the_speed_factor_is_the_controls_speed_over_the_shipped_models_seed_for_seed():
+    rows = []
+    for speed, v in [(1.0, 1.02), (2.0, 2.1)]:
+        common = {"speed": speed, "seed": 0, "feedback.k2": 0.0, "status": "ok"}
+        rows.append({**common, "measured_speed": v})
+        rows.append(_speed_path_row("stance_hip_target", 1.1, **common, measured_speed=v * (1.1 if speed < 1.5 else 1.2)))
+    rows.append(_speed_path_row("stance_hip_target", 1.1, speed=1.0, seed=0, **{"feedback.k2": 0.07},
+                                status="ok", measured_speed=5.0))           # k2 > 0 rows do not count
+    f = sensitivity.speed_factor(pd.DataFrame(rows))
+    assert f["shipped"] == "1.00 (1.00-1.00)" and f["speed_map.stance_hip_target x1.1"] == "1.15 (1.10-1.20)"
