@@ -10,7 +10,7 @@ trots; the 3x3 rule's share (gaitsim.analysis.table.rule_share, steady episodes 
 With ``--follow-up`` (studies/sensitivity_bands.yaml: more speeds and seeds where a gait was missing), two more
 columns: the gaits found in either folder, and those still missing. With ``--ramps`` (studies/sensitivity_ramps.yaml):
 per variant, each ramp's gaits held >= 5 strides in a row, whether they pass the paper's order (studies/scorecard.py's
-test) and the walk each deceleration ends in. With ``--speed``, the k2 = 0 control's measured speed over the shipped
+test), the walk each deceleration ends in and each ramp's canter strides (then their median over the variants' ramps). With ``--speed``, the k2 = 0 control's measured speed over the shipped
 model's (studies/sensitivity_speed_path.yaml moves every target's speed).
 """
 from __future__ import annotations
@@ -137,16 +137,32 @@ def ramp_score(m: pd.DataFrame, ramps: list[dict]) -> pd.DataFrame:
     rows: dict[str, dict] = {}
     for r in sorted(ramps, key=lambda r: (r["ramp_kind"] != "accel", r["seed"])):
         v = variant.get(r["file"])
-        row = rows.setdefault(v, {"variant": v, "accel in order": 0, "decel in order": 0, "decel ends": []})
+        row = rows.setdefault(v, {"variant": v, "accel in order": 0, "decel in order": 0, "decel ends": [],
+                                  "canter strides": []})
         seq = established(r["timeline"]) if r["status"] == "ok" else []
         kind = r["ramp_kind"]
         row[f"{kind} seed {r['seed']}"] = " > ".join(SHORT.get(g, g) for g in seq) if r["status"] == "ok" else "X"
+        canters = sum(s["gait"] in ("R-canter", "L-canter") for s in r["timeline"]) if r["status"] == "ok" else None
+        row["canter strides"].append(f"{kind[0]}{r['seed']}:{canters if canters is not None else 'X'}")
         row[f"{kind} in order"] += follows(seq, ACCEL_SEQUENCE if kind == "accel" else DECEL_SEQUENCE)
         if kind == "decel" and r["status"] == "ok":
             row["decel ends"].append(SHORT.get(final_walk(r["timeline"]), "none"))
     order = list(dict.fromkeys(names))
     out = pd.DataFrame([rows[v] for v in order if v in rows])
-    return out.assign(**{"decel ends": out["decel ends"].str.join(" ")})
+    return out.assign(**{"decel ends": out["decel ends"].str.join(" "),
+                         "canter strides": out["canter strides"].str.join(" ")})
+
+
+def canter_strides(table: pd.DataFrame) -> dict[str, list[int]]:
+    """The canter strides (R- and L-canter, anywhere in the ramp) of each variant ramp of ``table`` (ramp_score's;
+    the shipped model left out), by ramp kind: 'a0:7 d0:10 ...' -> {'accel': [7, ...], 'decel': [10, ...]}."""
+    out: dict[str, list[int]] = {"accel": [], "decel": []}
+    for v, cell in zip(table.variant, table["canter strides"]):
+        for item in cell.split() if v != "shipped" else []:
+            kind, n = item.split(":")
+            if n != "X":
+                out["accel" if kind.startswith("a") else "decel"].append(int(n))
+    return out
 
 
 def main() -> None:
@@ -170,6 +186,12 @@ def main() -> None:
         table = with_follow_up(table, m, pd.read_csv(args.follow_up / "manifest.csv"))
     with pd.option_context("display.width", 250, "display.max_colwidth", 90, "display.max_rows", 100):
         print(table.to_string(index=False))
+    if args.ramps:
+        for kind, n in canter_strides(table).items():
+            if n:
+                q1, med, q3 = pd.Series(n).quantile([0.25, 0.5, 0.75])
+                print(f"{kind}: canter strides per variant ramp, median {med:g} (quartiles {q1:g}-{q3:g}), "
+                      f"none in {sum(x == 0 for x in n)} of {len(n)}")
     if args.md:
         lines = ["| " + " | ".join(table.columns) + " |", "|" + "---|" * len(table.columns)]
         lines += ["| " + " | ".join(str(v).replace("|", "\\|") for v in r) + " |" for r in table.itertuples(index=False)]
