@@ -122,7 +122,8 @@ def test_real_divergence_writes_file_and_exits_1(tmp_path):
 def test_ctrl_c_stops_the_run_and_leaves_no_file(tmp_path):
     out = tmp_path / "i.h5"
     p = subprocess.Popen(CLI + ["run", str(SMOKE), "--set", "duration=300", "--out", str(out)],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))   # foreground, as typed
     try:
         assert p.stderr.readline().startswith("running smoke: 300 s simulated")
         time.sleep(0.3)
