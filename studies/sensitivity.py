@@ -10,8 +10,9 @@ trots; the 3x3 rule's share (gaitsim.analysis.table.rule_share, steady episodes 
 With ``--follow-up`` (studies/sensitivity_bands.yaml: more speeds and seeds where a gait was missing), two more
 columns: the gaits found in either folder, and those still missing. With ``--ramps`` (studies/sensitivity_ramps.yaml):
 per variant, each ramp's gaits held >= 5 strides in a row, whether they pass the paper's order (studies/scorecard.py's
-test), the walk each deceleration ends in and each ramp's canter strides (then their median over the variants' ramps). With ``--speed``, the k2 = 0 control's measured speed over the shipped
-model's (studies/sensitivity_speed_path.yaml moves every target's speed).
+test), the walk each deceleration ends in and each ramp's canter strides (then their median over the variants'
+ramps). With ``--speed``, the k2 = 0 control's measured speed over the shipped model's
+(studies/sensitivity_speed_path.yaml moves every target's speed).
 """
 from __future__ import annotations
 
@@ -142,7 +143,7 @@ def ramp_score(m: pd.DataFrame, ramps: list[dict]) -> pd.DataFrame:
         seq = established(r["timeline"]) if r["status"] == "ok" else []
         kind = r["ramp_kind"]
         row[f"{kind} seed {r['seed']}"] = " > ".join(SHORT.get(g, g) for g in seq) if r["status"] == "ok" else "X"
-        canters = sum(s["gait"] in ("R-canter", "L-canter") for s in r["timeline"]) if r["status"] == "ok" else None
+        canters = canter_count(r)
         row["canter strides"].append(f"{kind[0]}{r['seed']}:{canters if canters is not None else 'X'}")
         row[f"{kind} in order"] += follows(seq, ACCEL_SEQUENCE if kind == "accel" else DECEL_SEQUENCE)
         if kind == "decel" and r["status"] == "ok":
@@ -153,15 +154,21 @@ def ramp_score(m: pd.DataFrame, ramps: list[dict]) -> pd.DataFrame:
                          "canter strides": out["canter strides"].str.join(" ")})
 
 
-def canter_strides(table: pd.DataFrame) -> dict[str, list[int]]:
-    """The canter strides (R- and L-canter, anywhere in the ramp) of each variant ramp of ``table`` (ramp_score's;
-    the shipped model left out), by ramp kind: 'a0:7 d0:10 ...' -> {'accel': [7, ...], 'decel': [10, ...]}."""
+def canter_count(ramp: dict) -> int | None:
+    """A ramp record's R- and L-canter strides, anywhere in the ramp, held or not (None: the ramp did not finish)."""
+    if ramp["status"] != "ok":
+        return None
+    return sum(s["gait"] in ("R-canter", "L-canter") for s in ramp["timeline"])
+
+
+def canter_strides(m: pd.DataFrame, ramps: list[dict]) -> dict[str, list[int]]:
+    """The canter strides of each finished variant ramp (the shipped model left out), by ramp kind."""
+    variant = dict(zip(m.file, variants(m)))
     out: dict[str, list[int]] = {"accel": [], "decel": []}
-    for v, cell in zip(table.variant, table["canter strides"]):
-        for item in cell.split() if v != "shipped" else []:
-            kind, n = item.split(":")
-            if n != "X":
-                out["accel" if kind.startswith("a") else "decel"].append(int(n))
+    for r in ramps:
+        n = canter_count(r)
+        if n is not None and variant.get(r["file"]) != "shipped":
+            out[r["ramp_kind"]].append(n)
     return out
 
 
@@ -177,7 +184,8 @@ def main() -> None:
     m = pd.read_csv(args.folder / "manifest.csv")
     if args.ramps:
         from gaitsim.report import collect
-        table = ramp_score(m, collect(args.folder)[1])
+        ramps = collect(args.folder)[1]
+        table = ramp_score(m, ramps)
     else:
         table = score(m)
         if args.speed:
@@ -187,7 +195,7 @@ def main() -> None:
     with pd.option_context("display.width", 250, "display.max_colwidth", 90, "display.max_rows", 100):
         print(table.to_string(index=False))
     if args.ramps:
-        for kind, n in canter_strides(table).items():
+        for kind, n in canter_strides(m, ramps).items():
             if n:
                 q1, med, q3 = pd.Series(n).quantile([0.25, 0.5, 0.75])
                 print(f"{kind}: canter strides per variant ramp, median {med:g} (quartiles {q1:g}-{q3:g}), "

@@ -88,7 +88,7 @@ def test_ramps_are_scored_per_variant_by_the_gaits_they_hold_five_strides():
     assert t.loc["cpg.ta=0.66", "decel in order"] == 0 and t.loc["cpg.ta=0.66", "decel ends"] == "none"
     assert t.loc["shipped", "canter strides"] == "a0:5 d0:6"          # every canter stride, held or not
     assert t.loc["cpg.ta=0.66", "canter strides"] == "a0:4 d0:6"
-    assert sensitivity.canter_strides(t.reset_index()) == {"accel": [4], "decel": [6]}   # the shipped left out
+    assert sensitivity.canter_strides(m, ramps) == {"accel": [4], "decel": [6]}   # the shipped left out
 
 
 def test_a_row_that_varies_several_constants_is_a_numbered_draw_shared_with_its_control():
