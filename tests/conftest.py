@@ -1,3 +1,4 @@
+import signal
 from pathlib import Path
 
 import pytest
@@ -22,3 +23,10 @@ def standing_loads(body, cfg, steps: int = 3000) -> list[float]:
                       for l, v in zip(s.length, s.length_rate)])
         body.step()
     return list(body.sense().load)
+
+
+def ctrl_c_default() -> None:
+    """A child's SIGINT as in a terminal's foreground (``preexec_fn``), whatever this test run inherited: pytest
+    started with `&` or nohup passes SIGINT ignored to its children, and Python then installs no KeyboardInterrupt
+    handler."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

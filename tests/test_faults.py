@@ -24,7 +24,7 @@ from gaitsim.config import load_config
 from gaitsim.controller import initial_controller_state
 from gaitsim.record import EpisodeWriteError, read_episode, write_episode
 from gaitsim_cli.main import app
-from tests.conftest import ROOT
+from tests.conftest import ROOT, ctrl_c_default
 
 SMOKE = ROOT / "configs" / "smoke.yaml"
 SHORT = ["duration=0.5"]
@@ -123,7 +123,7 @@ def test_ctrl_c_stops_the_run_and_leaves_no_file(tmp_path):
     out = tmp_path / "i.h5"
     p = subprocess.Popen(CLI + ["run", str(SMOKE), "--set", "duration=300", "--out", str(out)],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))   # foreground, as typed
+                         preexec_fn=ctrl_c_default)   # foreground, as typed
     try:
         assert p.stderr.readline().startswith("running smoke: 300 s simulated")
         time.sleep(0.3)

@@ -17,7 +17,7 @@ from gaitsim.model import bundled_urdf
 from gaitsim.record import TRACES, read_episode
 from gaitsim.sweep import (SweepError, _remote_job, config_hash, episode_file_status, expand, load_sweep,
                            plan_sweep, read_manifest, run_one, run_sweep, write_manifest)
-from tests.conftest import ROOT
+from tests.conftest import ROOT, ctrl_c_default
 
 SMOKE = ROOT / "configs" / "smoke.yaml"
 CLI = [sys.executable, "-m", "gaitsim_cli.main"]
@@ -280,16 +280,10 @@ def test_sweep_and_gaitsim_run_give_byte_identical_datasets(tmp_path):
             assert a[name][()].tobytes() == b[name][()].tobytes(), name
 
 
-def _ctrl_c_default() -> None:
-    """A child's SIGINT as in a terminal's foreground, whatever this test run inherited (pytest itself started with
-    `&` or nohup passes SIGINT ignored to its children, and Python then installs no KeyboardInterrupt handler)."""
-    signal.signal(signal.SIGINT, signal.SIG_DFL)
-
-
 def _start(path: Path, out: Path, *extra, background: bool = False) -> subprocess.Popen:
     """The sweep CLI as a child process; ``background``: started as a shell starts ``cmd &`` (SIGINT ignored),
     otherwise as in a terminal's foreground (SIGINT at its default)."""
-    ctrl_c = (lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)) if background else _ctrl_c_default
+    ctrl_c = (lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)) if background else ctrl_c_default
     return subprocess.Popen(CLI + ["sweep", str(path), "--out", str(out), "--workers", "2", "-q", *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=ctrl_c)
 
@@ -406,7 +400,7 @@ def test_ctrl_c_lost_in_a_finalizer_still_stops_the_sweep(tmp_path, executor):
     script.write_text(_CTRL_C_IN_FINALIZER)
     out = tmp_path / "out"
     r = subprocess.run([sys.executable, str(script), str(path), str(out), executor], capture_output=True, text=True,
-                       timeout=120, preexec_fn=_ctrl_c_default)
+                       timeout=120, preexec_fn=ctrl_c_default)
     assert "Exception ignored in" in r.stderr, r.stderr   # the interrupt was swallowed, as meant
     assert r.returncode == 1, r.stderr
     df = assert_folder_consistent(out, 8)
