@@ -12,11 +12,6 @@ sweep:
       speed_map.4.s: [2.3]
       speed_map.5.swing_length_target: [0.129]
       speed: [1.74, 1.8, 1.9, 1.95, 2.05, 2.15]
-      feedback.k2: [0.07]
-      seed: [0, 1, 2, 3, 4, 5]
-  - grid:  # the control
-      speed_map.4.s: [2.3]
-      speed_map.5.swing_length_target: [0.129]
-      speed: [1.74, 1.8, 1.9, 1.95, 2.05, 2.15]
-      feedback.k2: [0.0]
-      seed: [0]
+    zip:  # k2 = 0.07 at seeds 0-5, and the k2 = 0 control at seed 0
+      feedback.k2: [0.07, 0.07, 0.07, 0.07, 0.07, 0.07, 0.0]
+      seed: [0, 1, 2, 3, 4, 5, 0]
