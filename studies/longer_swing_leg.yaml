@@ -12,12 +12,9 @@ analysis:
 sweep:
   - grid:  # the shipped model
       speed: [0.23, 1.08, 1.55, 1.7, 1.85, 2.0, 2.26, 2.45, 2.7]
-      feedback.k2: [0.07]
-      seed: [0, 1, 2, 3]
-  - grid:
-      speed: [0.23, 1.08, 1.55, 1.7, 1.85, 2.0, 2.26, 2.45, 2.7]
-      feedback.k2: [0.0]
-      seed: [0]
+    zip:  # k2 = 0.07 at seeds 0, 1, 2, 3, and the k2 = 0 control at seed 0
+      feedback.k2: [0.07, 0.07, 0.07, 0.07, 0.0]
+      seed: [0, 1, 2, 3, 0]
   - grid:  # 0.129 m to 1.85 m/s, the top as shipped
       speed_map.0.swing_length_target: [0.1287]
       speed_map.1.swing_length_target: [0.1287]
@@ -28,20 +25,9 @@ sweep:
       speed_map.6.swing_length_target: [0.106]
       speed_map.7.swing_length_target: [0.095]
       speed: [0.23, 1.08, 1.55, 1.7, 1.85, 2.0, 2.26, 2.45, 2.7]
-      feedback.k2: [0.07]
-      seed: [0, 1, 2, 3]
-  - grid:  # its control
-      speed_map.0.swing_length_target: [0.1287]
-      speed_map.1.swing_length_target: [0.1287]
-      speed_map.2.swing_length_target: [0.1287]
-      speed_map.3.swing_length_target: [0.1287]
-      speed_map.4.swing_length_target: [0.1287]
-      speed_map.5.swing_length_target: [0.1287]
-      speed_map.6.swing_length_target: [0.106]
-      speed_map.7.swing_length_target: [0.095]
-      speed: [0.23, 1.08, 1.55, 1.7, 1.85, 2.0, 2.26, 2.45, 2.7]
-      feedback.k2: [0.0]
-      seed: [0]
+    zip:  # k2 = 0.07 at seeds 0, 1, 2, 3, and the k2 = 0 control at seed 0
+      feedback.k2: [0.07, 0.07, 0.07, 0.07, 0.0]
+      seed: [0, 1, 2, 3, 0]
   - grid:  # 0.129 m to 1.85 m/s, 0.117 m at 2.26, 0.095 m at 2.7
       speed_map.0.swing_length_target: [0.1287]
       speed_map.1.swing_length_target: [0.1287]
@@ -52,17 +38,6 @@ sweep:
       speed_map.6.swing_length_target: [0.1166]
       speed_map.7.swing_length_target: [0.095]
       speed: [0.23, 1.08, 1.55, 1.7, 1.85, 2.0, 2.26, 2.45, 2.7]
-      feedback.k2: [0.07]
-      seed: [0, 1, 2, 3]
-  - grid:  # its control
-      speed_map.0.swing_length_target: [0.1287]
-      speed_map.1.swing_length_target: [0.1287]
-      speed_map.2.swing_length_target: [0.1287]
-      speed_map.3.swing_length_target: [0.1287]
-      speed_map.4.swing_length_target: [0.1287]
-      speed_map.5.swing_length_target: [0.1287]
-      speed_map.6.swing_length_target: [0.1166]
-      speed_map.7.swing_length_target: [0.095]
-      speed: [0.23, 1.08, 1.55, 1.7, 1.85, 2.0, 2.26, 2.45, 2.7]
-      feedback.k2: [0.0]
-      seed: [0]
+    zip:  # k2 = 0.07 at seeds 0, 1, 2, 3, and the k2 = 0 control at seed 0
+      feedback.k2: [0.07, 0.07, 0.07, 0.07, 0.0]
+      seed: [0, 1, 2, 3, 0]

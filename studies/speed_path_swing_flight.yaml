@@ -13,12 +13,9 @@ sweep:
   # the shipped model
   - grid:
       speed: [1.08, 1.15, 1.2, 1.25, 1.3]
-      feedback.k2: [0.07]
-      seed: [0, 1, 2, 3]
-  - grid:
-      speed: [1.08, 1.15, 1.2, 1.25, 1.3]
-      feedback.k2: [0.0]
-      seed: [0, 1]
+    zip:  # k2 = 0.07 at seeds 0, 1, 2, 3, and the k2 = 0 control at seeds 0, 1
+      feedback.k2: [0.07, 0.07, 0.07, 0.07, 0.0, 0.0]
+      seed: [0, 1, 2, 3, 0, 1]
   # speed_map.swing_length_target x0.9
   - grid:
       speed_map.0.swing_length_target: [0.1053]
@@ -30,17 +27,6 @@ sweep:
       speed_map.6.swing_length_target: [0.0954]
       speed_map.7.swing_length_target: [0.0855]
       speed: [1.08, 1.15, 1.2, 1.25, 1.3]
-      feedback.k2: [0.07]
-      seed: [0, 1, 2, 3]
-  - grid:
-      speed_map.0.swing_length_target: [0.1053]
-      speed_map.1.swing_length_target: [0.1053]
-      speed_map.2.swing_length_target: [0.1053]
-      speed_map.3.swing_length_target: [0.1053]
-      speed_map.4.swing_length_target: [0.1053]
-      speed_map.5.swing_length_target: [0.1053]
-      speed_map.6.swing_length_target: [0.0954]
-      speed_map.7.swing_length_target: [0.0855]
-      speed: [1.08, 1.15, 1.2, 1.25, 1.3]
-      feedback.k2: [0.0]
-      seed: [0, 1]
+    zip:  # k2 = 0.07 at seeds 0, 1, 2, 3, and the k2 = 0 control at seeds 0, 1
+      feedback.k2: [0.07, 0.07, 0.07, 0.07, 0.0, 0.0]
+      seed: [0, 1, 2, 3, 0, 1]
