@@ -4,20 +4,10 @@
 # control at seed 0, the same ten targets 1.3-2.0 m/s. A probe, not a candidate.
 #   gaitsim sweep studies/s_peak_2.yaml   -> results/s_peak_2/ (200 episodes, about 8 min on 2 cores)
 #   python studies/sensitivity.py results/s_peak_2 --speed
-base: ../configs/model.yaml
+base: s_peak_model.yaml  # path 4's nine-point speed map; the zip below moves its point 5
 duration: 20
 analysis:
   warmup: 5
-speed_map:  # the shipped path with one more point (index 5) between 1.48 and 1.85 m/s; the sweep moves it
-  - {speed: 0.23, stance_hip_target: -0.30, stance_hip_kp: 4.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 0.46, stance_hip_target: -0.30, stance_hip_kp: 8.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 0.74, stance_hip_target: -0.60, stance_hip_kp: 7.5,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 1.08, stance_hip_target: -0.75, stance_hip_kp: 9.0,  s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 1.48, stance_hip_target: -0.90, stance_hip_kp: 11.0, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 1.60, stance_hip_target: -0.932, stance_hip_kp: 11.65, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 1.85, stance_hip_target: -1.00, stance_hip_kp: 13.0, s: 1.71, stance_length_kp: 1500, swing_length_target: 0.117}
-  - {speed: 2.26, stance_hip_target: -1.05, stance_hip_kp: 15.0, s: 1.45, stance_length_kp: 2000, swing_length_target: 0.106}
-  - {speed: 2.70, stance_hip_target: -1.10, stance_hip_kp: 17.0, s: 1.45, stance_length_kp: 2500, swing_length_target: 0.095}
 sweep:
   # four paths: the new point at 1.65 m/s with s 2.0, at 1.70 m/s with s 1.85 or 2.15, at 1.75 m/s with s 2.0
   - zip: &paths

@@ -1,0 +1,39 @@
+"""studies/s_peak_set.py and studies/basic_tilt.py: path 4's map as an override, and the k2 = 0 tilt beside the lag."""
+import sys
+
+import pandas as pd
+
+from gaitsim.config import load_config
+from tests.conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "studies"))
+import basic_tilt  # noqa: E402
+import s_peak_set  # noqa: E402
+
+
+def test_the_override_gives_the_model_file_s_speed_map():
+    """The main job's model with the printed --set is path 4's model file, point for point (nine points)."""
+    via_set = load_config(ROOT / "configs" / "model.yaml", [s_peak_set.speed_map_override()])
+    via_file = load_config(ROOT / "studies" / "s_peak_model.yaml")
+    assert via_set.speed_map == via_file.speed_map and len(via_file.speed_map) == 9
+    shipped = load_config(ROOT / "configs" / "model.yaml").speed_map
+    assert [p for p in via_file.speed_map if p.speed != 1.70] == shipped  # only the 1.70 m/s point is new
+
+
+def _row(episode, k2, gait="trot", lag=0.0, pitch=0.0, speed=1.0, status="ok"):
+    return dict(episode=episode, status=status, speed=speed, **{"feedback.k2": k2}, seed=0, gait=gait,
+                lag1=lag, lag2=lag, pitch_pair1=pitch, pitch_pair2=pitch, measured_speed=speed)
+
+
+def test_each_fed_episode_is_paired_with_its_own_control(tmp_path):
+    rows = [_row("a=1,speed=1.0,feedback.k2=0.0,seed=0", 0.0, pitch=0.008),               # nose-down control
+            _row("a=1,speed=1.0,feedback.k2=0.07,seed=0", 0.07, "DS-walk", -0.06, 0.009),
+            _row("a=2,speed=1.0,feedback.k2=0.0,seed=0", 0.0, pitch=-0.004),              # nose-up control
+            _row("a=2,speed=1.0,feedback.k2=0.07,seed=0", 0.07, "trot", 0.03, -0.005),
+            _row("a=3,speed=1.0,feedback.k2=0.07,seed=0", 0.07, "trot", 0.01),             # no control: left out
+            _row("a=2,speed=1.0,feedback.k2=0.07,seed=1", 0.07, "trot", 0.02, status="fallen")]
+    pd.DataFrame(rows).to_csv(tmp_path / "manifest.csv", index=False)
+    d = basic_tilt.paired(tmp_path).set_index("variant")
+    assert sorted(d.index) == ["a=1", "a=2"]
+    assert d.loc["a=1", "pitch0"] == 0.008 and d.loc["a=1", "lag"] == -0.06
+    assert d.loc["a=2", "pitch0"] == -0.004 and d.loc["a=2", "gait"] == "trot"
