@@ -14,7 +14,7 @@ analysis:
   warmup: 5
 sweep:
   # the four paths: the new point at 1.60 or 1.70 m/s (its stance hip the shipped path's there), s 2.0 or 2.3
-  - zip:
+  - zip: &paths
       speed_map.5.speed: [1.6, 1.6, 1.7, 1.7]
       speed_map.5.stance_hip_target: [-0.932, -0.932, -0.959, -0.959]
       speed_map.5.stance_hip_kp: [11.65, 11.65, 12.19, 12.19]
@@ -23,11 +23,7 @@ sweep:
       speed: [1.3, 1.48, 1.52, 1.55, 1.6, 1.65, 1.7, 1.78, 1.85, 2.0]
       feedback.k2: [0.07]
       seed: [0, 1, 2, 3]
-  - zip:
-      speed_map.5.speed: [1.6, 1.6, 1.7, 1.7]
-      speed_map.5.stance_hip_target: [-0.932, -0.932, -0.959, -0.959]
-      speed_map.5.stance_hip_kp: [11.65, 11.65, 12.19, 12.19]
-      speed_map.5.s: [2.0, 2.3, 2.0, 2.3]
+  - zip: *paths
     grid:  # the k2 = 0 control, seed 0
       speed: [1.3, 1.48, 1.52, 1.55, 1.6, 1.65, 1.7, 1.78, 1.85, 2.0]
       feedback.k2: [0.0]

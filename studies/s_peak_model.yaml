@@ -1,7 +1,8 @@
 # Path 4 (session 34; docs/reproduction.md, section 6, gap 6): the shipped model with one more speed-map point, at
 # 1.70 m/s between the 1.48 and 1.85 m/s points, where s is 2.0 (1.71 at its neighbours); its stance hip target and gain
 # are the shipped path's interpolated at 1.70 m/s, so the label is the k2 = 0 speed (1.692 m/s measured). Not adopted.
-# studies/s_peak.yaml, s_peak_2.yaml and s_peak_band.yaml move this point; the main job on it:
+# studies/s_peak.yaml and s_peak_2.yaml move this point, s_peak_band.yaml runs it on held-out seeds, s_peak_swing.yaml
+# adds path A's longer swing leg; the main job on it:
 #   gaitsim sweep configs/paper.yaml --set "$(python studies/s_peak_set.py)" --out results/paper_s_peak
 base: ../configs/model.yaml
 speed_map:
