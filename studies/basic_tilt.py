@@ -9,6 +9,7 @@ and ramps are left out. Prints, per band of the k2 = 0 measured speed, the media
 how many of the episodes are LS- or DS-walks by the lag, and the Pearson r.
 
     python studies/basic_tilt.py results/paper results/sensitivity results/swing_s_path ...
+    python studies/basic_tilt.py --figure docs/figures/fig_basic_tilt results/paper ...   (.png and .svg)
 """
 from __future__ import annotations
 
@@ -48,15 +49,46 @@ def paired(folder: Path) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+BANDS = [(0.0, 0.4), (0.4, 1.2), (1.2, 2.0)]   # k2 = 0 measured speed, m/s: walks, medium trots, fast trots
+COLOURS = {"trot": "0.55", "LS-walk": "tab:blue", "DS-walk": "tab:red"}
+
+
+def figure(s: pd.DataFrame, path: Path, level: float = 0.005, split: float = 0.05) -> list[Path]:
+    """The feedback's lag against the k2 = 0 trot's late-stance pitch, one panel per trotting band."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from gaitsim.figures import save
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True, constrained_layout=True)
+    for ax, (lo, hi) in zip(axes, BANDS[1:]):
+        x = s[(s.speed0 >= lo) & (s.speed0 < hi)]
+        ax.axvspan(-np.degrees(level), np.degrees(level), color="0.9", lw=0)
+        for lim in (split, -split):
+            ax.axhline(lim, color="k", lw=0.8, ls="--")
+        for gait, colour in COLOURS.items():
+            g = x[x.gait == gait]
+            ax.scatter(np.degrees(g.pitch0), g.lag, s=7, color=colour, label=f"{gait} ({len(g)})")
+        r = np.corrcoef(x.pitch0, x.lag)[0, 1] if len(x) > 2 else float("nan")
+        ax.set_title(f"k2 = 0 speed {lo}-{hi} m/s: {len(x)} episodes, r = {r:.2f}", fontsize=9)
+        ax.set_xlabel("k2 = 0 trot's late-stance pitch [deg] (+ nose-down)")
+        ax.legend(fontsize=7, loc="upper right")
+    axes[0].set_ylabel("k2 > 0 lag, mean of the pairs [stride] (+ fore first)")
+    fig.suptitle("The feedback splits the trot the way the trot without it is tilted (studies/basic_tilt.py); "
+                 "grey: the 'level' band, dashed: the 0.05 split threshold", fontsize=8)
+    return save(fig, path)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("folders", nargs="+", type=Path)
+    ap.add_argument("--figure", type=Path, help="also draw the two trotting bands here (.png and .svg)")
     args = ap.parse_args()
     d = pd.concat([paired(f) for f in args.folders], ignore_index=True)
     s = d[d.gait.isin(SYMMETRIC)]
     print(f"{len(d)} k2 > 0 episodes beside a k2 = 0 control ({d.variant.nunique()} parameter sets, "
           f"{d.folder.nunique()} folders); {len(s)} of them trot, LS- or DS-walk")
-    for lo, hi in [(0.0, 0.4), (0.4, 1.2), (1.2, 2.0)]:
+    for lo, hi in BANDS:
         x = s[(s.speed0 >= lo) & (s.speed0 < hi)]
         if len(x) < 3:
             continue
@@ -68,6 +100,8 @@ def main() -> None:
         t.index = [f"{iv.left * 1000:+.0f} to {iv.right * 1000:+.0f}" for iv in t.index]
         t.index.name = "k2 = 0 late-stance pitch, mrad"
         print(t.round(3).to_string())
+    if args.figure:
+        print("wrote", ", ".join(str(p) for p in figure(s, args.figure)))
 
 
 if __name__ == "__main__":

@@ -37,3 +37,10 @@ def test_each_fed_episode_is_paired_with_its_own_control(tmp_path):
     assert sorted(d.index) == ["a=1", "a=2"]
     assert d.loc["a=1", "pitch0"] == 0.008 and d.loc["a=1", "lag"] == -0.06
     assert d.loc["a=2", "pitch0"] == -0.004 and d.loc["a=2", "gait"] == "trot"
+
+
+def test_the_figure_is_written_in_both_formats(tmp_path):
+    rows = [dict(speed0=v, pitch0=p, lag=-3 * p, gait=g) for v in (0.8, 1.5)
+            for p, g in ((-0.004, "trot"), (0.0, "trot"), (0.009, "DS-walk"), (-0.008, "LS-walk"))]
+    out = basic_tilt.figure(pd.DataFrame(rows), tmp_path / "tilt")
+    assert sorted(p.name for p in out) == ["tilt.png", "tilt.svg"] and all(p.stat().st_size > 1000 for p in out)
