@@ -10,6 +10,7 @@ how many of the episodes are LS- or DS-walks by the lag, and the Pearson r.
 
     python studies/basic_tilt.py results/paper results/sensitivity results/swing_s_path ...
     python studies/basic_tilt.py --figure docs/figures/fig_basic_tilt results/paper ...   (.png and .svg)
+    python studies/basic_tilt.py --with-pushes results/push_trot   (the pushes as the parameter sets)
 """
 from __future__ import annotations
 
@@ -25,11 +26,14 @@ FIXED = re.compile(r"(speed|feedback\.k2|seed)=")
 PITCH_BINS = [-0.05, -0.012, -0.008, -0.005, -0.002, 0.0, 0.002, 0.004, 0.006, 0.01, 0.05]
 
 
-def paired(folder: Path) -> pd.DataFrame:
-    """The k2 > 0 episodes of one sweep folder beside the k2 = 0 trot at the same parameters and target."""
+def paired(folder: Path, with_pushes: bool = False) -> pd.DataFrame:
+    """The k2 > 0 episodes of one sweep folder beside the k2 = 0 trot at the same parameters and target.
+
+    ``with_pushes``: keep the episodes with a steady push (studies/push_trot.yaml), each push a parameter set of its
+    own, paired with the k2 = 0 trot under the same push: the intervention instead of the comparison."""
     m = pd.read_csv(folder / "manifest.csv")
     m = m[m.status == "ok"]
-    for probe in ("perturbation.push", "initial.pitch"):
+    for probe in ("initial.pitch",) if with_pushes else ("perturbation.push", "initial.pitch"):
         if probe in m:
             m = m[m[probe].isna()]
     m = m[~m["speed"].astype(str).str.startswith("{")].copy()  # ramps
@@ -43,7 +47,7 @@ def paired(folder: Path) -> pd.DataFrame:
             continue
         pitch0 = ((control.pitch_pair1 + control.pitch_pair2) / 2).mean()
         for _, r in fed.iterrows():
-            rows.append(dict(folder=folder.name, variant=variant, target=target,
+            rows.append(dict(folder=folder.name, variant=variant, target=target, push=r.get("perturbation.push", 0.0),
                              speed0=control.measured_speed.mean(), pitch0=pitch0, gait=r.gait,
                              lag=(r.lag1 + r.lag2) / 2, pitch=(r.pitch_pair1 + r.pitch_pair2) / 2))
     return pd.DataFrame(rows)
@@ -83,8 +87,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("folders", nargs="+", type=Path)
     ap.add_argument("--figure", type=Path, help="also draw the two trotting bands here (.png and .svg)")
+    ap.add_argument("--with-pushes", action="store_true", help="keep the pushed episodes (studies/push_trot.yaml)")
     args = ap.parse_args()
-    d = pd.concat([paired(f) for f in args.folders], ignore_index=True)
+    d = pd.concat([paired(f, args.with_pushes) for f in args.folders], ignore_index=True)
     s = d[d.gait.isin(SYMMETRIC)]
     print(f"{len(d)} k2 > 0 episodes beside a k2 = 0 control ({d.variant.nunique()} parameter sets, "
           f"{d.folder.nunique()} folders); {len(s)} of them trot, LS- or DS-walk")

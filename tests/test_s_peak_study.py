@@ -44,3 +44,13 @@ def test_the_figure_is_written_in_both_formats(tmp_path):
             for p, g in ((-0.004, "trot"), (0.0, "trot"), (0.009, "DS-walk"), (-0.008, "LS-walk"))]
     out = basic_tilt.figure(pd.DataFrame(rows), tmp_path / "tilt")
     assert sorted(p.name for p in out) == ["tilt.png", "tilt.svg"] and all(p.stat().st_size > 1000 for p in out)
+
+
+def test_pushed_episodes_pair_only_when_asked_and_only_with_the_same_push(tmp_path):
+    rows = [{**_row(f"speed=1.0,perturbation.push={p},feedback.k2={k},seed=0", k, lag=lag, pitch=pitch),
+             "perturbation.push": p}
+            for p, pitch, lag in ((-2.0, -0.004, 0.03), (2.0, 0.008, -0.06)) for k in (0.0, 0.07)]
+    pd.DataFrame(rows).to_csv(tmp_path / "manifest.csv", index=False)
+    assert basic_tilt.paired(tmp_path).empty                        # lean probes are left out by default
+    d = basic_tilt.paired(tmp_path, with_pushes=True).set_index("push")
+    assert d.loc[-2.0, "pitch0"] == -0.004 and d.loc[2.0, "pitch0"] == 0.008 and d.loc[2.0, "lag"] == -0.06
