@@ -21,7 +21,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-SYMMETRIC = {"trot", "LS-walk", "DS-walk"}
+from gaitsim.analysis import GAIT_TABLE
+from gaitsim.config import AnalysisConfig
+
+# the gaits whose two pairs share one tilt in the 3x3 table: trot, LS-walk, DS-walk
+SYMMETRIC = {gait for (tilt1, tilt2), gait in GAIT_TABLE.items() if tilt1 == tilt2}
 FIXED = re.compile(r"(speed|feedback\.k2|seed)=")
 PITCH_BINS = [-0.05, -0.012, -0.008, -0.005, -0.002, 0.0, 0.002, 0.004, 0.006, 0.01, 0.05]
 
@@ -57,8 +61,9 @@ BANDS = [(0.0, 0.4), (0.4, 1.2), (1.2, 2.0)]   # k2 = 0 measured speed, m/s: wal
 COLOURS = {"trot": "0.55", "LS-walk": "tab:blue", "DS-walk": "tab:red"}
 
 
-def figure(s: pd.DataFrame, path: Path, level: float = 0.005, split: float = 0.05) -> list[Path]:
-    """The feedback's lag against the k2 = 0 trot's late-stance pitch, one panel per trotting band."""
+def figure(s: pd.DataFrame, path: Path, analysis: AnalysisConfig = AnalysisConfig()) -> list[Path]:
+    """The feedback's lag against the k2 = 0 trot's late-stance pitch, one panel per trotting band; the shaded band
+    and the dashed lines are the analysis's tilt and split thresholds."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -67,6 +72,7 @@ def figure(s: pd.DataFrame, path: Path, level: float = 0.005, split: float = 0.0
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharey=True, constrained_layout=True)
     for ax, (lo, hi) in zip(axes, BANDS[1:]):
         x = s[(s.speed0 >= lo) & (s.speed0 < hi)]
+        level, split = analysis.tilt_threshold, analysis.level_threshold
         ax.axvspan(-np.degrees(level), np.degrees(level), color="0.9", lw=0)
         for lim in (split, -split):
             ax.axhline(lim, color="k", lw=0.8, ls="--")
