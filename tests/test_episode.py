@@ -114,6 +114,22 @@ def test_an_episode_without_two_strides_has_every_summary_column():
     assert set(a) == set(b)
 
 
+def test_an_episode_ending_before_the_warm_up_still_names_its_target_speed():
+    """summarize: with no sample after the warm-up (an episode that fell early) speed_target is the configured one,
+    a ramp's averaged over what would have been the analysed window, not NaN."""
+    import yaml
+    from gaitsim.analysis import summarize
+    from gaitsim.analysis.summary import planned_target
+    short = run_episode(load_config(ROOT / "configs" / "model.yaml", ["duration=0.5", "speed=1.3"]))
+    row = summarize(short.traces, short.attrs())
+    assert row["gait"] == "none" and row["speed_target"] == 1.3
+    assert short.traces["body/speed_target"][-1] != 1.3     # still in the start-up blend, so not read from the trace
+    ramp = {"config": yaml.safe_dump({"duration": 15.0, "speed": {"start": 1.0, "end": 2.0, "accel": 0.1,
+                                                                  "hold": 5.0}})}
+    assert abs(planned_target(ramp, 5.0) - 1.5) < 1e-9    # 1.0 -> 2.0 over 5-15 s
+    assert np.isnan(planned_target({}, 5.0))
+
+
 def test_a_pitch_damper_slows_the_body_s_turning_from_its_start_and_not_before():
     """perturbation.pitch_damping: in the air (dropped from 1 m) the swinging legs turn the torso back and forth; an
     external torque against the pitch rate from 0.1 s on leaves the traces as they are before then and shrinks the

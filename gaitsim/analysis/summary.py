@@ -43,6 +43,22 @@ def episode_params(attrs: dict) -> dict:
             "pitch_damping": float((cfg.get("perturbation") or {}).get("pitch_damping", 0.0))}
 
 
+def planned_target(attrs: dict, warmup: float) -> float:
+    """The mean target speed the episode was configured to hold after the warm-up, from its stored config: for an
+    episode that ended (fell) before the warm-up, so that its row still names the speed it was run at. Past the
+    start-up a constant-speed episode's target is its `speed`; a ramp's is averaged over [warmup, duration]."""
+    from gaitsim.config import SpeedRamp
+    if "config" not in attrs:
+        return float("nan")
+    cfg = stored_config(attrs)
+    speed, duration = cfg.get("speed"), float(cfg.get("duration", warmup))
+    if not isinstance(speed, dict):
+        return float(speed) if speed is not None else float("nan")
+    ramp = SpeedRamp.model_validate(speed)
+    t = np.linspace(warmup, max(warmup, duration), 201)
+    return float(np.mean([ramp.at(x) for x in t]))
+
+
 def stride_harmonics(time: np.ndarray, pitch: np.ndarray, strides_: list) -> np.ndarray:
     """Per stride (rows; strides with fewer than 8 samples left out): the complex once- and
     twice-per-stride parts of the pitch, phase 0 at the stride's start (its LF swing onset).
@@ -116,7 +132,7 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
            # how legs/load was recorded: files made before the interval means hold samples (docs/hdf5.md)
            "load_record": (attrs.get("physics") or {}).get("load_record", "sampled")}
     target = traces["body/speed_target"]
-    row["speed_target"] = float(target[sel].mean()) if sel.any() else float("nan")
+    row["speed_target"] = float(target[sel].mean()) if sel.any() else planned_target(attrs, a.warmup)
     if sel.sum() < 10:
         row.update(_stride_figures(), gait="none", steady=False, strides=0)
         return row
