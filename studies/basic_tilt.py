@@ -11,6 +11,7 @@ how many of the episodes are LS- or DS-walks by the lag, and the Pearson r.
     python studies/basic_tilt.py results/paper results/sensitivity results/swing_s_path ...
     python studies/basic_tilt.py --figure docs/figures/fig_basic_tilt results/paper ...   (.png and .svg)
     python studies/basic_tilt.py --with-pushes results/push_trot   (the pushes as the parameter sets)
+    python studies/basic_tilt.py --canters results/paper ...   (also the canters' cells, session 35)
 """
 from __future__ import annotations
 
@@ -53,8 +54,39 @@ def paired(folder: Path, with_pushes: bool = False) -> pd.DataFrame:
         for _, r in fed.iterrows():
             rows.append(dict(folder=folder.name, variant=variant, target=target, push=r.get("perturbation.push", 0.0),
                              speed0=control.measured_speed.mean(), pitch0=pitch0, gait=r.gait,
-                             lag=(r.lag1 + r.lag2) / 2, pitch=(r.pitch_pair1 + r.pitch_pair2) / 2))
+                             lag=(r.lag1 + r.lag2) / 2, pitch=(r.pitch_pair1 + r.pitch_pair2) / 2,
+                             pitch1=r.pitch_pair1, pitch2=r.pitch_pair2, tilt1=r.tilt_pair1, tilt2=r.tilt_pair2))
     return pd.DataFrame(rows)
+
+
+# the canters: which pair the 3x3 table has level (in phase) and which up, from GAIT_TABLE
+CANTERS = {gait: (tilt1, tilt2) for (tilt1, tilt2), gait in GAIT_TABLE.items() if gait.endswith("-canter")
+           and not gait.startswith("U")}
+CANTER_BINS = [-0.05, -0.002, 0.0, 0.002, 0.004, 0.006, 0.05]
+
+
+def canter_cells(d: pd.DataFrame) -> pd.DataFrame:
+    """The L- and R-canters of the paired episodes: the late-stance pitch over the pair the table wants level (the
+    in-phase pair) and whether the canter sits in its own cell, beside the k2 = 0 trot's pitch. (session 35)"""
+    rows = []
+    for _, r in d[d.gait.isin(CANTERS)].iterrows():
+        want = CANTERS[r.gait]
+        level_pair = 1 if want[0] == "level" else 2
+        rows.append(dict(r, in_phase_pitch=r[f"pitch{level_pair}"], in_phase_tilt=r[f"tilt{level_pair}"],
+                         own_cell=(r.tilt1, r.tilt2) == want))
+    return pd.DataFrame(rows)
+
+
+def canter_table(c: pd.DataFrame) -> pd.DataFrame:
+    """Per bin of the k2 = 0 trot's pitch: canters, how many in their own cell, and what their in-phase pair reads."""
+    t = c.groupby(pd.cut(c.pitch0, CANTER_BINS), observed=True).agg(
+        canters=("gait", "size"), own_cell=("own_cell", "sum"),
+        in_phase_down=("in_phase_tilt", lambda x: int((x == "down").sum())),
+        median_in_phase_pitch_mrad=("in_phase_pitch", lambda x: 1000 * x.median()),
+        target_speeds=("target", lambda x: f"{x.min():.2f}-{x.max():.2f}"))
+    t.index = [f"{iv.left * 1000:+.0f} to {iv.right * 1000:+.0f}" for iv in t.index]
+    t.index.name = "k2 = 0 late-stance pitch, mrad"
+    return t
 
 
 BANDS = [(0.0, 0.4), (0.4, 1.2), (1.2, 2.0)]   # k2 = 0 measured speed, m/s: walks, medium trots, fast trots
@@ -89,11 +121,46 @@ def figure(s: pd.DataFrame, path: Path, analysis: AnalysisConfig = AnalysisConfi
     return save(fig, path)
 
 
+def canter_figure(c: pd.DataFrame, trots: pd.DataFrame, path: Path,
+                  analysis: AnalysisConfig = AnalysisConfig()) -> list[Path]:
+    """Left: each L-/R-canter's in-phase pair pitch against the k2 = 0 trot's, filled where the canter is in its own
+    cell. Right: each fast trot's pitch over its two pairs against the same, filled where both pairs read level. The
+    shaded band is the analysis's 'level'; where both panels are mostly filled is the window for gap 6."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from gaitsim.figures import save
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), sharex=True, sharey=True, constrained_layout=True)
+    level = np.degrees(analysis.tilt_threshold)
+    panels = [(axes[0], c, c.in_phase_pitch, c.own_cell, "tab:orange", "canter's in-phase pair",
+               "L-/R-canters", "in their own cell"),
+              (axes[1], trots, trots.pitch, (trots.tilt1 == "level") & (trots.tilt2 == "level"), "0.4",
+               "trot, mean of its pairs", "trots, k2 = 0 speed 1.2-2.0 m/s", "level over both pairs")]
+    for ax, df, y, good, colour, ylabel, what, filled in panels:
+        ax.axhspan(-level, level, color="0.9", lw=0)
+        ax.axvspan(-level, level, color="0.95", lw=0)
+        x = np.degrees(df.pitch0)
+        ax.scatter(x[good], np.degrees(y[good]), s=8, color=colour, label=f"{filled} ({int(good.sum())})")
+        ax.scatter(x[~good], np.degrees(y[~good]), s=8, facecolors="none", edgecolors=colour, lw=0.6,
+                   label=f"not ({int((~good).sum())})")
+        ax.set_title(f"{what}: {len(df)}", fontsize=9)
+        ax.set_xlabel("k2 = 0 trot's late-stance pitch [deg] (+ nose-down)")
+        ax.set_ylabel(f"k2 > 0 late-stance pitch, {ylabel} [deg]", fontsize=8)
+        ax.legend(fontsize=7, loc="upper left")
+    fig.suptitle("The canters' cell and the fast trot's cell want different k2 = 0 tilts (studies/basic_tilt.py "
+                 "--canters); grey: the 'level' band", fontsize=8)
+    return save(fig, path)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("folders", nargs="+", type=Path)
     ap.add_argument("--figure", type=Path, help="also draw the two trotting bands here (.png and .svg)")
     ap.add_argument("--with-pushes", action="store_true", help="keep the pushed episodes (studies/push_trot.yaml)")
+    ap.add_argument("--canters", action="store_true",
+                    help="also the L-/R-canters: their cell and in-phase pair against the k2 = 0 trot's pitch")
+    ap.add_argument("--canter-figure", type=Path, help="with --canters, draw them beside the fast trots here")
     args = ap.parse_args()
     d = pd.concat([paired(f, args.with_pushes) for f in args.folders], ignore_index=True)
     s = d[d.gait.isin(SYMMETRIC)]
@@ -111,6 +178,14 @@ def main() -> None:
         t.index = [f"{iv.left * 1000:+.0f} to {iv.right * 1000:+.0f}" for iv in t.index]
         t.index.name = "k2 = 0 late-stance pitch, mrad"
         print(t.round(3).to_string())
+    if args.canters:
+        c = canter_cells(d)
+        print(f"\nL- and R-canters: {len(c)}, {int(c.own_cell.sum())} in their own cells; "
+              f"r(pitch0, in-phase pitch) = {np.corrcoef(c.pitch0, c.in_phase_pitch)[0, 1]:.2f}")
+        print(canter_table(c).round(1).to_string())
+        if args.canter_figure:
+            trots = d[(d.gait == "trot") & (d.speed0 >= BANDS[2][0]) & (d.speed0 < BANDS[2][1])]
+            print("wrote", ", ".join(str(p) for p in canter_figure(c, trots, args.canter_figure)))
     if args.figure:
         print("wrote", ", ".join(str(p) for p in figure(s, args.figure)))
 

@@ -20,9 +20,10 @@ def test_the_override_gives_the_model_file_s_speed_map():
     assert [p for p in via_file.speed_map if p.speed != 1.70] == shipped  # only the 1.70 m/s point is new
 
 
-def _row(episode, k2, gait="trot", lag=0.0, pitch=0.0, speed=1.0, status="ok"):
+def _row(episode, k2, gait="trot", lag=0.0, pitch=0.0, speed=1.0, status="ok", pitch2=None, tilts=("level", "level")):
     return dict(episode=episode, status=status, speed=speed, **{"feedback.k2": k2}, seed=0, gait=gait,
-                lag1=lag, lag2=lag, pitch_pair1=pitch, pitch_pair2=pitch, measured_speed=speed)
+                lag1=lag, lag2=lag, pitch_pair1=pitch, pitch_pair2=pitch if pitch2 is None else pitch2,
+                tilt_pair1=tilts[0], tilt_pair2=tilts[1], measured_speed=speed)
 
 
 def test_each_fed_episode_is_paired_with_its_own_control(tmp_path):
@@ -54,3 +55,25 @@ def test_pushed_episodes_pair_only_when_asked_and_only_with_the_same_push(tmp_pa
     assert basic_tilt.paired(tmp_path).empty                        # lean probes are left out by default
     d = basic_tilt.paired(tmp_path, with_pushes=True).set_index("push")
     assert d.loc[-2.0, "pitch0"] == -0.004 and d.loc[2.0, "pitch0"] == 0.008 and d.loc[2.0, "lag"] == -0.06
+
+
+def test_a_canter_s_in_phase_pair_and_cell_follow_the_table(tmp_path):
+    """--canters: the L-canter's level pair is the 1st, the R-canter's the 2nd (GAIT_TABLE); a canter whose in-phase
+    pair reads down sits in the gallop's cell, not its own; the table bins them by the control's pitch."""
+    rows = [_row("a=1,speed=1.6,feedback.k2=0.0,seed=0", 0.0, pitch=-0.003, speed=1.6),
+            _row("a=1,speed=1.6,feedback.k2=0.07,seed=0", 0.07, "L-canter", pitch=0.001, pitch2=-0.012, speed=1.6,
+                 tilts=("level", "up")),
+            _row("a=1,speed=1.6,feedback.k2=0.07,seed=1", 0.07, "R-canter", pitch=-0.012, pitch2=0.002, speed=1.6,
+                 tilts=("up", "level")),
+            _row("a=2,speed=1.6,feedback.k2=0.0,seed=0", 0.0, pitch=0.003, speed=1.6),
+            _row("a=2,speed=1.6,feedback.k2=0.07,seed=0", 0.07, "L-canter", pitch=0.009, pitch2=-0.008, speed=1.6,
+                 tilts=("down", "up")),
+            _row("a=2,speed=1.6,feedback.k2=0.07,seed=1", 0.07, "trot", speed=1.6)]
+    pd.DataFrame(rows).to_csv(tmp_path / "manifest.csv", index=False)
+    c = basic_tilt.canter_cells(basic_tilt.paired(tmp_path))
+    assert len(c) == 3 and list(c.own_cell) == [True, True, False]
+    assert list(c.in_phase_pitch) == [0.001, 0.002, 0.009] and list(c.in_phase_tilt) == ["level", "level", "down"]
+    t = basic_tilt.canter_table(c)
+    assert list(t.canters) == [2, 1] and list(t.own_cell) == [2, 0] and list(t.in_phase_down) == [0, 1]
+    out = basic_tilt.canter_figure(c, basic_tilt.paired(tmp_path).query("gait == 'trot'"), tmp_path / "canters")
+    assert sorted(p.name for p in out) == ["canters.png", "canters.svg"]
