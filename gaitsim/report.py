@@ -22,7 +22,7 @@ from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, episode_footfalls, footfall_gait
 from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
 from gaitsim.analysis.handover import RELATIONS, pair_handovers
-from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
+from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity, most_common_state
 from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
                                      timeline_runs)
 from gaitsim.analysis.table import (GRADIENT_TITLE, cells_with_their_gait, lag_tilt_gradient_markdown, rule_share,
@@ -215,11 +215,10 @@ def threshold_sensitivity(st: pd.DataFrame, fb: pd.DataFrame, thresholds=TILT_TH
         hit, n_known = _rule_agreement(d.t1, d.t2, d.gait)
         ep_ok = ep_n = 0
         for f, e in d[d.file.isin(steady) & (d.gait == d.episode_gait)].groupby("file", sort=False):
-            m1 = Counter(x for x in e.t1 if x != "none").most_common(1)
-            m2 = Counter(x for x in e.t2 if x != "none").most_common(1)
-            if m1 and m2:
+            m1, m2 = most_common_state(e.t1), most_common_state(e.t2)
+            if m1 != "none" and m2 != "none":
                 ep_n += 1
-                ep_ok += GAIT_TABLE[(m1[0][0], m2[0][0])] == e.episode_gait.iloc[0]
+                ep_ok += GAIT_TABLE[(m1, m2)] == e.episode_gait.iloc[0]
         lines.append(f"| {th:g} ({np.degrees(th):.2f} deg) | {ep_ok}/{ep_n} ({100 * ep_ok / max(1, ep_n):.0f}%) | "
                      f"{hit}/{n_known} ({100 * hit / max(1, n_known):.0f}%) |")
     return "\n".join(lines) + "\n"
@@ -484,7 +483,9 @@ def build_report(name: str, out: str | Path, workers: int = 1) -> Path:
                   "'none': a foot did not land exactly once.\n\n" + footfall_crosstab(fb_strides))
         stats += ("\n## The names at other level thresholds\n\n"
                   "Steady episodes of each gait (constant speed, k2 > 0) were a pair 'level' below another lag "
-                  "threshold than the configured one (same strides and lags, renamed; docs/analysis.md).\n\n"
+                  "threshold than the configured one (same strides and lags, renamed; docs/analysis.md); the last "
+                  "row: how many of them would sit in their own 3x3 cell, their tilts read over the renamed "
+                  "gait's strides.\n\n"
                   + level_threshold_sensitivity(fb_strides, int(fb_strides.steady_strides.iloc[0]),
                                                 configured=float(fb_strides.level_threshold.iloc[0])))
     write_text_atomic(out / "gait_stats.md", stats)

@@ -260,6 +260,30 @@ def test_level_threshold_sensitivity_renames_from_the_lags():
     md = level_threshold_sensitivity(st, 10, thresholds=(0.04, 0.05))
     assert "| R-canter | 0 | 1 |" in md and "| RT-gallop | 1 | 0 |" in md and "| trot | 1 | 1 |" in md
     assert relabel_episodes(st, 0.05, 13).steady.sum() == 0     # 12 strides are not 13 in a row
+    assert "3x3 cell" not in md                                   # strides without tilts: no rule row
+
+
+def test_level_threshold_sensitivity_scores_the_renamed_episodes_against_the_3x3_table():
+    """The R-canter of the test above (1st pair fore first, 2nd in phase within 0.05), tilted up over its 1st pair
+    and level over its 2nd: in its own cell at 0.05; at 0.04 its 2nd pair's -0.045 makes it an RT-gallop, whose cell
+    is (up, down). The episode's tilts are read over the renamed gait's strides only, as summarize reads them."""
+    import pandas as pd
+    from gaitsim.analysis.robustness import level_threshold_sensitivity, relabel_episodes
+    n = 12
+    st = pd.DataFrame({"file": ["a"] * n + ["b"] * n, "lag1": [0.15] * n + [0.0] * n,
+                       "lag2": [-0.045] * n + [0.01] * n,
+                       "tilt_pair1": ["up"] * n + ["level"] * n, "tilt_pair2": ["level"] * n + ["level"] * n})
+    e = relabel_episodes(st, 0.05, 10).set_index("file")
+    assert e.loc["a", "gait"] == "R-canter" and (e.loc["a", "tilt_pair1"], e.loc["a", "tilt_pair2"]) == ("up", "level")
+    md = level_threshold_sensitivity(st, 10, thresholds=(0.04, 0.05))
+    assert "| in their 3x3 cell | 1 of 2 (50%) | 2 of 2 (100%) |" in md      # RT-gallop at 0.04 wants up, down
+    # strides of another gait do not vote: 14 trot strides (two runs of 7) read 'down' over the 1st pair, the 12
+    # canter strides between them, the longest run, 'up'
+    lag1 = [0.0] * 7 + [0.15] * 12 + [0.0] * 7
+    mixed = pd.DataFrame({"file": ["c"] * 26, "lag1": lag1, "lag2": [0.0] * 26,
+                          "tilt_pair1": ["up" if x else "down" for x in lag1], "tilt_pair2": ["level"] * 26})
+    e = relabel_episodes(mixed, 0.05, 10)
+    assert e.gait.iloc[0] == "R-canter" and e.tilt_pair1.iloc[0] == "up"
 
 
 def test_follows_needs_every_family_in_order():

@@ -3,14 +3,17 @@
 - ``footfall_crosstab``: every stride named twice, from its swing onsets (the paper's names) and
   from its footfall order alone (``footfalls``);
 - ``level_threshold_sensitivity``: how many steady episodes of each gait there would be were the
-  lag threshold that separates "level" from a split pair another value (a reading aid: the
-  configured threshold is not re-tuned to it).
+  lag threshold that separates "level" from a split pair another value, and how many of them would sit in
+  their own 3x3 cell (a reading aid: the configured threshold is not re-tuned to it).
 """
 from __future__ import annotations
 
+from collections import Counter
+
 import pandas as pd
 
-from gaitsim.analysis.gaits import GAITS, gait_name, longest_run
+from gaitsim.analysis.gaits import GAITS, STATES, gait_name, longest_run
+from gaitsim.analysis.table import obeys_rule
 
 LEVEL_THRESHOLDS = (0.03, 0.04, 0.05, 0.06, 0.07)   # fraction of a stride
 
@@ -33,15 +36,35 @@ def footfall_crosstab(st: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def most_common_state(states) -> str:
+    """The tilt state most strides of a gait read ('none' left out), as ``summarize`` takes the episode's."""
+    c = Counter(x for x in states if x != "none")
+    return c.most_common(1)[0][0] if c else "none"
+
+
 def relabel_episodes(st: pd.DataFrame, threshold: float, steady_strides: int) -> pd.DataFrame:
     """Per episode (file): the gait held longest when the strides' lags are named with ``threshold``,
-    and whether it held ``steady_strides`` in a row (as ``gaits.episode_gait`` does)."""
+    and whether it held ``steady_strides`` in a row (as ``gaits.episode_gait`` does). Where the strides carry
+    their tilts (``tilt_pair1/2``), also the episode's tilts over that gait's strides, as ``summarize`` reads them."""
     rows = []
+    tilts = {"tilt_pair1", "tilt_pair2"} <= set(st.columns)
     for f, d in st.groupby("file", sort=False):
         labels = [gait_name(a, b, threshold) for a, b in zip(d.lag1, d.lag2)]
         g, run = longest_run(labels)
-        rows.append({"file": f, "gait": g, "steady": run >= steady_strides})
+        row = {"file": f, "gait": g, "steady": run >= steady_strides}
+        if tilts:
+            mine = d[[x == g for x in labels]]
+            mine = mine if len(mine) else d
+            row.update(tilt_pair1=most_common_state(mine.tilt_pair1), tilt_pair2=most_common_state(mine.tilt_pair2))
+        rows.append(row)
     return pd.DataFrame(rows)
+
+
+def _rule_share(e: pd.DataFrame) -> str:
+    """'k of n (p%)': the steady episodes with a tilt on both pairs that sit in their gait's 3x3 cell."""
+    d = e[e.steady & e.tilt_pair1.isin(STATES) & e.tilt_pair2.isin(STATES)]
+    k = int(obeys_rule(d).sum())
+    return f"{k} of {len(d)} ({100 * k / len(d):.0f}%)" if len(d) else "-"
 
 
 def level_threshold_sensitivity(st: pd.DataFrame, steady_strides: int,
@@ -49,10 +72,11 @@ def level_threshold_sensitivity(st: pd.DataFrame, steady_strides: int,
     """Markdown: steady episodes per gait (rows) at each level threshold (columns)."""
     if st.empty:
         return "(no strides)\n"
-    counts = {}
+    counts, shares = {}, {}
     for th in thresholds:
         e = relabel_episodes(st, th, steady_strides)
         counts[th] = e[e.steady].gait.value_counts()
+        shares[th] = _rule_share(e) if "tilt_pair1" in e else None
     head = [f"{th:g}" + (" (configured)" if abs(th - configured) < 1e-12 else "") for th in thresholds]
     lines = ["| gait | " + " | ".join(head) + " |", "|---|" + "---|" * len(thresholds)]
     for g in GAITS:
@@ -60,4 +84,6 @@ def level_threshold_sensitivity(st: pd.DataFrame, steady_strides: int,
         lines.append(f"| {g} | " + " | ".join(cells) + " |")
     lines.append("| not steady | " + " | ".join(
         str(st.file.nunique() - int(counts[th].sum())) for th in thresholds) + " |")
+    if all(v is not None for v in shares.values()):
+        lines.append("| in their 3x3 cell | " + " | ".join(shares[th] for th in thresholds) + " |")
     return "\n".join(lines) + "\n"
