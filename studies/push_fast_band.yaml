@@ -4,7 +4,7 @@
 # on the torso (+ forward; it tilts the k2 = 0 trot by about 4 mrad per N, studies/push_trot.yaml) moves that tilt
 # with nothing else changed: -1.5 to +0.5 N at seven targets through the trot-canter-gallop band, k2 = 0.07 at seeds
 # 0-3 and the k2 = 0 control at seed 0. A probe of the lean, not a candidate.
-#   gaitsim sweep studies/push_fast_band.yaml   -> results/push_fast_band/ (175 episodes, about 7 min on 2 cores)
+#   gaitsim sweep studies/push_fast_band.yaml   -> results/push_fast_band/ (175 episodes, about 6 min on 2 cores)
 #   python studies/basic_tilt.py --with-pushes --canters results/push_fast_band
 base: ../configs/model.yaml
 duration: 20

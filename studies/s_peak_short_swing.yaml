@@ -4,7 +4,7 @@
 # swing leg at the same point may level the trot below the canters and keep them. Four paths (the scorer's joint 1-4):
 # the 1.70 m/s point's swing leg 0.111 or 0.105 m, with s 2.0 or 2.15; k2 = 0.07 seeds 0-3 and the k2 = 0 control at
 # seed 0, the same ten targets 1.3-2.0 m/s as studies/s_peak.yaml. A probe, not a candidate.
-#   gaitsim sweep studies/s_peak_short_swing.yaml   -> results/s_peak_short_swing/ (200 episodes, about 8 min on 2 cores)
+#   gaitsim sweep studies/s_peak_short_swing.yaml   -> results/s_peak_short_swing/ (200 episodes, about 6.5 min on 2 cores)
 #   python studies/sensitivity.py results/s_peak_short_swing --speed
 #   python studies/basic_tilt.py results/s_peak_short_swing
 base: s_peak_model.yaml  # path 4's nine-point speed map; the zip below moves its point 5
