@@ -102,7 +102,7 @@ def _print_summary(row: dict, out: Path, result) -> None:
     if result.end_time <= warmup:
         typer.echo(f"note          the episode ended before the analysis warm-up ({warmup:g} s): nothing to classify")
     target = f('speed_target')
-    if target in ("-", "nan"):   # nothing after the warm-up: say what was asked for instead
+    if result.end_time <= warmup or target in ("-", "nan"):   # nothing after the warm-up: say what was asked for
         sp = result.config.speed
         target = (f"{sp:g} m/s as configured" if isinstance(sp, (int, float))
                   else f"a ramp {sp.start:g} -> {sp.end:g} m/s as configured")
