@@ -483,9 +483,10 @@ def build_report(name: str, out: str | Path, workers: int = 1) -> Path:
                   "'none': a foot did not land exactly once.\n\n" + footfall_crosstab(fb_strides))
         stats += ("\n## The names at other level thresholds\n\n"
                   "Steady episodes of each gait (constant speed, k2 > 0) were a pair 'level' below another lag "
-                  "threshold than the configured one (same strides and lags, renamed; docs/analysis.md); the last "
-                  "row: how many of them would sit in their own 3x3 cell, their tilts read over the renamed "
-                  "gait's strides.\n\n"
+                  "threshold than the configured one (same strides and lags, renamed; docs/analysis.md); the last two "
+                  "rows: how many of them would sit in their own 3x3 cell, their tilts read over the renamed "
+                  "gait's strides, and how many pair-strides lag within 0.005 of the threshold (few: a valley "
+                  "of the lag distribution).\n\n"
                   + level_threshold_sensitivity(fb_strides, int(fb_strides.steady_strides.iloc[0]),
                                                 configured=float(fb_strides.level_threshold.iloc[0])))
     write_text_atomic(out / "gait_stats.md", stats)

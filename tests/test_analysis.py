@@ -284,6 +284,10 @@ def test_level_threshold_sensitivity_scores_the_renamed_episodes_against_the_3x3
                           "tilt_pair1": ["up" if x else "down" for x in lag1], "tilt_pair2": ["level"] * 26})
     e = relabel_episodes(mixed, 0.05, 10)
     assert e.gait.iloc[0] == "R-canter" and e.tilt_pair1.iloc[0] == "up"
+    # the last row counts the pair-strides whose |lag| sits within 0.005 of each threshold (both pairs, any sign)
+    near = pd.DataFrame({"file": ["d"] * 3, "lag1": [0.048, -0.052, 0.041], "lag2": [0.0, 0.0, -0.03]})
+    md = level_threshold_sensitivity(near, 10, thresholds=(0.03, 0.04, 0.05))
+    assert md.strip().splitlines()[-1] == r"| pair-strides with \|lag\| within 0.005 of it | 1 | 1 | 2 |"
 
 
 def test_follows_needs_every_family_in_order():

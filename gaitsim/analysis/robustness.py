@@ -16,6 +16,7 @@ from gaitsim.analysis.gaits import GAITS, STATES, gait_name, longest_run
 from gaitsim.analysis.table import obeys_rule
 
 LEVEL_THRESHOLDS = (0.03, 0.04, 0.05, 0.06, 0.07)   # fraction of a stride
+NEAR = 0.005   # half-width of the |lag| band counted around each threshold
 
 
 def footfall_crosstab(st: pd.DataFrame) -> str:
@@ -86,4 +87,8 @@ def level_threshold_sensitivity(st: pd.DataFrame, steady_strides: int,
         str(st.file.nunique() - int(counts[th].sum())) for th in thresholds) + " |")
     if all(v is not None for v in shares.values()):
         lines.append("| in their 3x3 cell | " + " | ".join(shares[th] for th in thresholds) + " |")
+    # how many pair-strides sit at the threshold: a threshold in a valley of the |lag| distribution renames few
+    lags = pd.concat([st.lag1, st.lag2]).abs()
+    lines.append(f"| pair-strides with \\|lag\\| within {NEAR:g} of it | "
+                 + " | ".join(str(int(((lags - th).abs() < NEAR).sum())) for th in thresholds) + " |")
     return "\n".join(lines) + "\n"
