@@ -12,8 +12,8 @@ from collections import Counter
 
 import pandas as pd
 
-from gaitsim.analysis.gaits import GAITS, STATES, gait_name, longest_run
-from gaitsim.analysis.table import obeys_rule
+from gaitsim.analysis.gaits import GAITS, gait_name, longest_run
+from gaitsim.analysis.table import rule_share
 
 LEVEL_THRESHOLDS = (0.03, 0.04, 0.05, 0.06, 0.07)   # fraction of a stride
 NEAR = 0.005   # half-width of the |lag| band counted around each threshold
@@ -63,9 +63,8 @@ def relabel_episodes(st: pd.DataFrame, threshold: float, steady_strides: int) ->
 
 def _rule_share(e: pd.DataFrame) -> str:
     """'k of n (p%)': the steady episodes with a tilt on both pairs that sit in their gait's 3x3 cell."""
-    d = e[e.steady & e.tilt_pair1.isin(STATES) & e.tilt_pair2.isin(STATES)]
-    k = int(obeys_rule(d).sum())
-    return f"{k} of {len(d)} ({100 * k / len(d):.0f}%)" if len(d) else "-"
+    k, n = rule_share(e)
+    return f"{k} of {n} ({100 * k / n:.0f}%)" if n else "-"
 
 
 def level_threshold_sensitivity(st: pd.DataFrame, steady_strides: int,
