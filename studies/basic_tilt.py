@@ -12,6 +12,7 @@ how many of the episodes are LS- or DS-walks by the lag, and the Pearson r.
     python studies/basic_tilt.py --figure docs/figures/fig_basic_tilt results/paper ...   (.png and .svg)
     python studies/basic_tilt.py --with-pushes results/push_trot   (the pushes as the parameter sets)
     python studies/basic_tilt.py --canters results/paper ...   (also the canters' cells, session 35)
+    python studies/basic_tilt.py --with-pushes --map-figure docs/figures/fig_gait_tilt_map results/paper ...
 """
 from __future__ import annotations
 
@@ -55,8 +56,16 @@ def paired(folder: Path, with_pushes: bool = False) -> pd.DataFrame:
             rows.append(dict(folder=folder.name, variant=variant, target=target, push=r.get("perturbation.push", 0.0),
                              speed0=control.measured_speed.mean(), pitch0=pitch0, gait=r.gait,
                              lag=(r.lag1 + r.lag2) / 2, pitch=(r.pitch_pair1 + r.pitch_pair2) / 2,
-                             pitch1=r.pitch_pair1, pitch2=r.pitch_pair2, tilt1=r.tilt_pair1, tilt2=r.tilt_pair2))
+                             pitch1=r.pitch_pair1, pitch2=r.pitch_pair2, tilt1=r.tilt_pair1, tilt2=r.tilt_pair2,
+                             flight=r.get("flight_fraction", float("nan"))))
     return pd.DataFrame(rows)
+
+
+def distinct(d: pd.DataFrame) -> pd.DataFrame:
+    """Each run once: folders that share a setting (a candidate path's main job and the shipped one at the slow
+    points they share, a sensitivity sweep's shipped rows) hold the same episode again, bit for bit, under another
+    name; keep its first folder's row. (session 35)"""
+    return d.drop_duplicates(["target", "push", "gait", "lag", "pitch"], ignore_index=True)
 
 
 # the canters: which pair the 3x3 table has level (in phase) and which up, from GAIT_TABLE
@@ -153,6 +162,63 @@ def canter_figure(c: pd.DataFrame, trots: pd.DataFrame, path: Path,
     return save(fig, path)
 
 
+FAMILIES = {"trot": ("trot", "0.6"), "LS-walk": ("LS pattern", "tab:blue"), "DS-walk": ("DS pattern", "tab:red"),
+            "L-canter": ("L-/R-canter", "tab:orange"), "R-canter": ("L-/R-canter", "tab:orange"),
+            "LT-gallop": ("gallop", "tab:green"), "RT-gallop": ("gallop", "tab:green"),
+            "U-canter-1": ("unusual canter", "tab:purple"), "U-canter-2": ("unusual canter", "tab:purple")}
+
+
+def map_figure(d: pd.DataFrame, path: Path, analysis: AnalysisConfig = AnalysisConfig(),
+               shipped_folder: str = "paper") -> list[Path]:
+    """Every paired k2 > 0 episode at (the k2 = 0 trot's measured speed, its late-stance pitch), coloured by its gait's
+    family (a little jitter: the seeds of one setting share a point); the line is the shipped model's k2 = 0 trot
+    (the episodes of ``shipped_folder`` without overrides: the main job's folder; other folders may hold a candidate
+    set from the command line, which their episode names do not show), the shaded band the analysis's 'level'.
+    (session 35)"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from gaitsim.figures import save
+    rng = np.random.default_rng(0)
+    fig, ax = plt.subplots(figsize=(8, 4.6), constrained_layout=True)
+    level = np.degrees(analysis.tilt_threshold)
+    ax.axhspan(-level, level, color="0.93", lw=0)
+    fam = d.gait.map(lambda g: FAMILIES.get(g, ("other", "k"))[0])
+    for name, colour in dict(FAMILIES.values()).items():
+        g = d[fam == name]
+        x = g.speed0 + rng.uniform(-0.012, 0.012, len(g))
+        y = np.degrees(g.pitch0) + rng.uniform(-0.012, 0.012, len(g))
+        ax.scatter(x, y, s=5, color=colour, alpha=0.5, lw=0, label=f"{name} ({len(g)})")
+    shipped = d[(d.folder == shipped_folder) & (d.variant == "")]
+    if len(shipped):
+        line = shipped.groupby("target")[["speed0", "pitch0"]].mean().sort_values("speed0")
+        ax.plot(line.speed0, np.degrees(line.pitch0), color="k", lw=1.2, label="shipped path, k2 = 0")
+    ax.set_xlabel("k2 = 0 trot's measured speed [m/s]")
+    ax.set_ylabel("k2 = 0 trot's late-stance pitch [deg] (+ nose-down)")
+    ax.legend(fontsize=7, loc="upper left", markerscale=2)
+    ax.set_title(f"The k2 > 0 gait by the speed and tilt of the trot without feedback: {len(d)} episodes, "
+                 f"{d.variant.nunique()} settings (studies/basic_tilt.py --map-figure)", fontsize=8)
+    return save(fig, path)
+
+
+def family_table(d: pd.DataFrame) -> pd.DataFrame:
+    """Episodes of each gait family per band of the k2 = 0 speed (columns) and of its pitch (rows), as 'n family'."""
+    fam = d.gait.map(lambda g: FAMILIES.get(g, ("other", ""))[0])
+    short = {"trot": "T", "LS pattern": "LS", "DS pattern": "DS", "L-/R-canter": "C", "gallop": "G",
+             "unusual canter": "U", "other": "-"}
+    t = pd.crosstab(pd.cut(d.pitch0, MAP_PITCH_BINS), pd.cut(d.speed0, MAP_SPEED_BINS), values=fam.map(short),
+                    aggfunc=lambda x: " ".join(f"{k}{v}" for k, v in x.value_counts().items()))
+    t.index = [f"{iv.left * 1000:+.0f} to {iv.right * 1000:+.0f}" for iv in t.index]
+    t.columns = [f"{iv.left:g}-{iv.right:g}" for iv in t.columns]
+    t.index.name = "k2 = 0 pitch [mrad] \\ speed [m/s]"
+    return t.fillna("")
+
+
+MAP_SPEED_BINS = [0, 0.4, 0.9, 1.3, 1.6, 2.0, 2.4, 3.2]
+MAP_PITCH_BINS = [-0.05, -0.008, -0.004, -0.002, 0.0, 0.002, 0.004, 0.006, 0.01, 0.05]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("folders", nargs="+", type=Path)
@@ -161,11 +227,14 @@ def main() -> None:
     ap.add_argument("--canters", action="store_true",
                     help="also the L-/R-canters: their cell and in-phase pair against the k2 = 0 trot's pitch")
     ap.add_argument("--canter-figure", type=Path, help="with --canters, draw them beside the fast trots here")
+    ap.add_argument("--map-figure", type=Path, help="every gait by the k2 = 0 trot's speed and tilt, drawn here")
     args = ap.parse_args()
-    d = pd.concat([paired(f, args.with_pushes) for f in args.folders], ignore_index=True)
+    every = pd.concat([paired(f, args.with_pushes) for f in args.folders], ignore_index=True)
+    d = distinct(every)
     s = d[d.gait.isin(SYMMETRIC)]
     print(f"{len(d)} k2 > 0 episodes beside a k2 = 0 control ({d.variant.nunique()} parameter sets, "
-          f"{d.folder.nunique()} folders); {len(s)} of them trot, LS- or DS-walk")
+          f"{d.folder.nunique()} folders; {len(every) - len(d)} repeats of the same run in another folder left out); "
+          f"{len(s)} of them trot, LS- or DS-walk")
     for lo, hi in BANDS:
         x = s[(s.speed0 >= lo) & (s.speed0 < hi)]
         if len(x) < 3:
@@ -186,6 +255,11 @@ def main() -> None:
         if args.canter_figure:
             trots = d[(d.gait == "trot") & (d.speed0 >= BANDS[2][0]) & (d.speed0 < BANDS[2][1])]
             print("wrote", ", ".join(str(p) for p in canter_figure(c, trots, args.canter_figure)))
+    if args.map_figure:
+        print("\nGait families (T trot, LS / DS patterns, C L-/R-canter, G gallop, U unusual canter) by the k2 = 0 "
+              "trot's pitch and speed:")
+        print(family_table(d).to_string())
+        print("wrote", ", ".join(str(p) for p in map_figure(d, args.map_figure)))
     if args.figure:
         print("wrote", ", ".join(str(p) for p in figure(s, args.figure)))
 

@@ -5,7 +5,7 @@
 # pitch (session 18); with a steady push to move the tilt (studies/push_fast_band.yaml has the undamped runs), does a
 # band open where both sit in their cells? 1 and 2 N m s/rad x pushes 0 / -0.5 / -1 N at five targets 1.48-1.65 m/s,
 # k2 = 0.07 at seeds 0-3 and the k2 = 0 control at seed 0. A probe, not a candidate.
-#   gaitsim sweep studies/push_damper_band.yaml   -> results/push_damper_band/ (150 episodes, about 6 min on 2 cores)
+#   gaitsim sweep studies/push_damper_band.yaml   -> results/push_damper_band/ (150 episodes, about 5 min on 2 cores)
 #   python studies/basic_tilt.py --with-pushes --canters results/push_damper_band
 base: ../configs/model.yaml
 duration: 20

@@ -77,3 +77,24 @@ def test_a_canter_s_in_phase_pair_and_cell_follow_the_table(tmp_path):
     assert list(t.canters) == [2, 1] and list(t.own_cell) == [2, 0] and list(t.in_phase_down) == [0, 1]
     out = basic_tilt.canter_figure(c, basic_tilt.paired(tmp_path).query("gait == 'trot'"), tmp_path / "canters")
     assert sorted(p.name for p in out) == ["canters.png", "canters.svg"]
+
+
+def test_a_run_repeated_in_a_second_folder_counts_once_and_the_map_places_every_family(tmp_path):
+    """distinct: the same episode under another folder's name (bit-identical lag and pitch) is kept once, a different
+    episode at the same setting is not; family_table and map_figure place each family by the control's speed and
+    pitch."""
+    rows = [_row("speed=1.0,feedback.k2=0.0,seed=0", 0.0, pitch=0.012, speed=1.0),
+            _row("speed=1.0,feedback.k2=0.07,seed=0", 0.07, "DS-walk", -0.07, 0.013, speed=1.0),
+            _row("speed=1.0,feedback.k2=0.07,seed=1", 0.07, "DS-walk", -0.08, 0.014, speed=1.0),
+            _row("speed=2.7,feedback.k2=0.0,seed=0", 0.0, pitch=0.015, speed=2.7),
+            _row("speed=2.7,feedback.k2=0.07,seed=0", 0.07, "U-canter-1", -0.06, 0.02, speed=2.7)]
+    for name in ("a", "b"):
+        (tmp_path / name).mkdir()
+        pd.DataFrame(rows).to_csv(tmp_path / name / "manifest.csv", index=False)
+    both = pd.concat([basic_tilt.paired(tmp_path / n) for n in ("a", "b")], ignore_index=True)
+    d = basic_tilt.distinct(both)
+    assert len(both) == 6 and len(d) == 3 and set(d.folder) == {"a"}
+    t = basic_tilt.family_table(d)
+    assert t.loc["+10 to +50", "0.9-1.3"] == "DS2" and t.loc["+10 to +50", "2.4-3.2"] == "U1"
+    out = basic_tilt.map_figure(d, tmp_path / "map", shipped_folder="a")
+    assert sorted(p.name for p in out) == ["map.png", "map.svg"]
