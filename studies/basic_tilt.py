@@ -29,7 +29,13 @@ from gaitsim.config import AnalysisConfig
 # the gaits whose two pairs share one tilt in the 3x3 table: trot, LS-walk, DS-walk
 SYMMETRIC = {gait for (tilt1, tilt2), gait in GAIT_TABLE.items() if tilt1 == tilt2}
 FIXED = re.compile(r"(speed|feedback\.k2|seed)=")
+BANDS = [(0.0, 0.4), (0.4, 1.2), (1.2, 2.0)]   # k2 = 0 measured speed, m/s: walks, medium trots, fast trots
 PITCH_BINS = [-0.05, -0.012, -0.008, -0.005, -0.002, 0.0, 0.002, 0.004, 0.006, 0.01, 0.05]
+
+
+def mrad_labels(index) -> list[str]:
+    """'-5 to -2' for a pitch bin in rad, as the tables print them."""
+    return [f"{iv.left * 1000:+.0f} to {iv.right * 1000:+.0f}" for iv in index]
 
 
 def paired(folder: Path, with_pushes: bool = False) -> pd.DataFrame:
@@ -71,7 +77,7 @@ def distinct(d: pd.DataFrame) -> pd.DataFrame:
 # the canters: which pair the 3x3 table has level (in phase) and which up, from GAIT_TABLE
 CANTERS = {gait: (tilt1, tilt2) for (tilt1, tilt2), gait in GAIT_TABLE.items() if gait.endswith("-canter")
            and not gait.startswith("U")}
-CANTER_BINS = [-0.05, -0.002, 0.0, 0.002, 0.004, 0.006, 0.05]
+CANTER_BINS = [-0.05, -0.005, -0.002, 0.0, 0.002, 0.004, 0.05]
 
 
 def canter_cells(d: pd.DataFrame) -> pd.DataFrame:
@@ -86,19 +92,29 @@ def canter_cells(d: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def canter_table(c: pd.DataFrame) -> pd.DataFrame:
-    """Per bin of the k2 = 0 trot's pitch: canters, how many in their own cell, and what their in-phase pair reads."""
-    t = c.groupby(pd.cut(c.pitch0, CANTER_BINS), observed=True).agg(
+def fast_trots(d: pd.DataFrame) -> pd.DataFrame:
+    """The trots of the paired episodes in the canters' band of the k2 = 0 speed (BANDS' last, 1.2-2.0 m/s)."""
+    lo, hi = BANDS[-1]
+    return d[(d.gait == "trot") & (d.speed0 >= lo) & (d.speed0 < hi)]
+
+
+def canter_table(c: pd.DataFrame, trots: pd.DataFrame | None = None) -> pd.DataFrame:
+    """Per bin of the k2 = 0 trot's pitch: canters, how many in their own cell, and what their in-phase pair reads;
+    with ``trots`` (``fast_trots``), also how many of those read level over both pairs in the same bin."""
+    t = c.groupby(pd.cut(c.pitch0, CANTER_BINS), observed=False).agg(
         canters=("gait", "size"), own_cell=("own_cell", "sum"),
         in_phase_down=("in_phase_tilt", lambda x: int((x == "down").sum())),
         median_in_phase_pitch_mrad=("in_phase_pitch", lambda x: 1000 * x.median()),
-        target_speeds=("target", lambda x: f"{x.min():.2f}-{x.max():.2f}"))
-    t.index = [f"{iv.left * 1000:+.0f} to {iv.right * 1000:+.0f}" for iv in t.index]
+        target_speeds=("target", lambda x: f"{x.min():.2f}-{x.max():.2f}" if len(x) else "-"))
+    if trots is not None:
+        level = (trots.tilt1 == "level") & (trots.tilt2 == "level")
+        g = level.groupby(pd.cut(trots.pitch0, CANTER_BINS), observed=False)
+        t["fast_trots_level"] = [f"{int(k)} of {n}" for k, n in zip(g.sum(), g.size())]
+    t.index = mrad_labels(t.index)
     t.index.name = "k2 = 0 late-stance pitch, mrad"
     return t
 
 
-BANDS = [(0.0, 0.4), (0.4, 1.2), (1.2, 2.0)]   # k2 = 0 measured speed, m/s: walks, medium trots, fast trots
 COLOURS = {"trot": "0.55", "LS-walk": "tab:blue", "DS-walk": "tab:red"}
 
 
@@ -202,6 +218,10 @@ def map_figure(d: pd.DataFrame, path: Path, analysis: AnalysisConfig = AnalysisC
     return save(fig, path)
 
 
+MAP_SPEED_BINS = [0, 0.4, 0.9, 1.3, 1.6, 2.0, 2.4, 3.2]
+MAP_PITCH_BINS = [-0.05, -0.008, -0.004, -0.002, 0.0, 0.002, 0.004, 0.006, 0.01, 0.05]
+
+
 def family_table(d: pd.DataFrame) -> pd.DataFrame:
     """Episodes of each gait family per band of the k2 = 0 speed (columns) and of its pitch (rows), as 'n family'."""
     fam = d.gait.map(lambda g: FAMILIES.get(g, ("other", ""))[0])
@@ -209,14 +229,10 @@ def family_table(d: pd.DataFrame) -> pd.DataFrame:
              "unusual canter": "U", "other": "-"}
     t = pd.crosstab(pd.cut(d.pitch0, MAP_PITCH_BINS), pd.cut(d.speed0, MAP_SPEED_BINS), values=fam.map(short),
                     aggfunc=lambda x: " ".join(f"{k}{v}" for k, v in x.value_counts().items()))
-    t.index = [f"{iv.left * 1000:+.0f} to {iv.right * 1000:+.0f}" for iv in t.index]
+    t.index = mrad_labels(t.index)
     t.columns = [f"{iv.left:g}-{iv.right:g}" for iv in t.columns]
     t.index.name = "k2 = 0 pitch [mrad] \\ speed [m/s]"
     return t.fillna("")
-
-
-MAP_SPEED_BINS = [0, 0.4, 0.9, 1.3, 1.6, 2.0, 2.4, 3.2]
-MAP_PITCH_BINS = [-0.05, -0.008, -0.004, -0.002, 0.0, 0.002, 0.004, 0.006, 0.01, 0.05]
 
 
 def main() -> None:
@@ -244,17 +260,16 @@ def main() -> None:
         t = x.groupby(pd.cut(x.pitch0, PITCH_BINS), observed=True).agg(
             episodes=("lag", "size"), median_lag=("lag", "median"),
             LS=("gait", lambda g: int((g == "LS-walk").sum())), DS=("gait", lambda g: int((g == "DS-walk").sum())))
-        t.index = [f"{iv.left * 1000:+.0f} to {iv.right * 1000:+.0f}" for iv in t.index]
+        t.index = mrad_labels(t.index)
         t.index.name = "k2 = 0 late-stance pitch, mrad"
         print(t.round(3).to_string())
     if args.canters:
         c = canter_cells(d)
         print(f"\nL- and R-canters: {len(c)}, {int(c.own_cell.sum())} in their own cells; "
               f"r(pitch0, in-phase pitch) = {np.corrcoef(c.pitch0, c.in_phase_pitch)[0, 1]:.2f}")
-        print(canter_table(c).round(1).to_string())
+        print(canter_table(c, fast_trots(d)).round(1).to_string())
         if args.canter_figure:
-            trots = d[(d.gait == "trot") & (d.speed0 >= BANDS[2][0]) & (d.speed0 < BANDS[2][1])]
-            print("wrote", ", ".join(str(p) for p in canter_figure(c, trots, args.canter_figure)))
+            print("wrote", ", ".join(str(p) for p in canter_figure(c, fast_trots(d), args.canter_figure)))
     if args.map_figure:
         print("\nGait families (T trot, LS / DS patterns, C L-/R-canter, G gallop, U unusual canter) by the k2 = 0 "
               "trot's pitch and speed:")

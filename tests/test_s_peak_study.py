@@ -73,8 +73,10 @@ def test_a_canter_s_in_phase_pair_and_cell_follow_the_table(tmp_path):
     c = basic_tilt.canter_cells(basic_tilt.paired(tmp_path))
     assert len(c) == 3 and list(c.own_cell) == [True, True, False]
     assert list(c.in_phase_pitch) == [0.001, 0.002, 0.009] and list(c.in_phase_tilt) == ["level", "level", "down"]
-    t = basic_tilt.canter_table(c)
-    assert list(t.canters) == [2, 1] and list(t.own_cell) == [2, 0] and list(t.in_phase_down) == [0, 1]
+    t = basic_tilt.canter_table(c, basic_tilt.fast_trots(basic_tilt.paired(tmp_path)))
+    assert t.canters.sum() == 3 and t.loc["-5 to -2", "canters"] == 2 and t.loc["+2 to +4", "canters"] == 1
+    assert t.loc["-5 to -2", "own_cell"] == 2 and t.loc["+2 to +4", "in_phase_down"] == 1
+    assert t.loc["+2 to +4", "fast_trots_level"] == "1 of 1" and t.loc["-5 to -2", "fast_trots_level"] == "0 of 0"
     out = basic_tilt.canter_figure(c, basic_tilt.paired(tmp_path).query("gait == 'trot'"), tmp_path / "canters")
     assert sorted(p.name for p in out) == ["canters.png", "canters.svg"]
 
