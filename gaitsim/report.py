@@ -20,9 +20,9 @@ import pandas as pd
 
 from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, episode_footfalls, footfall_gait
-from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, strides
+from gaitsim.analysis.gaits import GAIT_TABLE, GAITS, STATES, most_common_state, strides
 from gaitsim.analysis.handover import RELATIONS, pair_handovers
-from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity, most_common_state
+from gaitsim.analysis.robustness import footfall_crosstab, level_threshold_sensitivity
 from gaitsim.analysis.summary import (_analysis_config, episode_params, established_gaits, gait_timeline, summarize,
                                      timeline_runs)
 from gaitsim.analysis.table import (GRADIENT_TITLE, cells_with_their_gait, lag_tilt_gradient_markdown, rule_share,

@@ -56,6 +56,13 @@ def follows(gaits: list[str], families: tuple[str, ...] | list[str]) -> bool:
     return all(any(f == want for f in it) for want in families)
 
 
+def most_common_state(states) -> str:
+    """The tilt state most of a gait's strides read ('none' left out; ties to the first met): the episode's tilt
+    over a pair (``summarize``, and the report's threshold tables that rename strides)."""
+    c = Counter(x for x in states if x != "none")
+    return c.most_common(1)[0][0] if c else "none"
+
+
 def lag_state(lag: float, level_threshold: float) -> str:
     if not np.isfinite(lag):
         return "none"

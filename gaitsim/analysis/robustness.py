@@ -8,11 +8,9 @@
 """
 from __future__ import annotations
 
-from collections import Counter
-
 import pandas as pd
 
-from gaitsim.analysis.gaits import GAITS, gait_name, longest_run
+from gaitsim.analysis.gaits import GAITS, gait_name, longest_run, most_common_state
 from gaitsim.analysis.table import rule_share
 
 LEVEL_THRESHOLDS = (0.03, 0.04, 0.05, 0.06, 0.07)   # fraction of a stride
@@ -35,12 +33,6 @@ def footfall_crosstab(st: pd.DataFrame) -> str:
         lines.append(f"| {g} | " + " | ".join(str(int(counts.get(c, 0))) for c in cols)
                      + f" | {len(d)} | {100 * same / len(d):.0f}% |")
     return "\n".join(lines) + "\n"
-
-
-def most_common_state(states) -> str:
-    """The tilt state most strides of a gait read ('none' left out), as ``summarize`` takes the episode's."""
-    c = Counter(x for x in states if x != "none")
-    return c.most_common(1)[0][0] if c else "none"
 
 
 def relabel_episodes(st: pd.DataFrame, threshold: float, steady_strides: int) -> pd.DataFrame:

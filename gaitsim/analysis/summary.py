@@ -9,7 +9,7 @@ import numpy as np
 
 from gaitsim.analysis.events import swing_onsets
 from gaitsim.analysis.footfalls import FOOTFALL_ORDER, circular_mean, episode_footfalls, stance
-from gaitsim.analysis.gaits import episode_gait, strides
+from gaitsim.analysis.gaits import episode_gait, most_common_state, strides
 from gaitsim.analysis.tilt import stance_differences, stride_tilts
 from gaitsim.config import AnalysisConfig
 from gaitsim.record import read_episode, stored_config
@@ -187,8 +187,7 @@ def summarize(traces: dict, attrs: dict, analysis: AnalysisConfig | None = None)
     row["leg_body"] = leg_body_rhythm(a1, a2)
     tilts = stride_tilts(traces, mine, a.late_stance, a.tilt_threshold)
     for k, name in enumerate(("pair1", "pair2")):
-        states = [r[k] for r in tilts if r[k] != "none"]
-        row[f"tilt_{name}"] = Counter(states).most_common(1)[0][0] if states else "none"
+        row[f"tilt_{name}"] = most_common_state(r[k] for r in tilts)
         row[f"pitch_{name}"] = _median([r[2 + k] for r in tilts])
         row[f"load_diff_{name}"] = _median([r[4 + k] for r in tilts])
     stances = stance_differences(traces, mine)   # fore - hind stance, stride: what the load feedback itself does
