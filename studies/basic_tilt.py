@@ -32,6 +32,14 @@ FIXED = re.compile(r"(speed|feedback\.k2|seed)=")
 BANDS = [(0.0, 0.4), (0.4, 1.2), (1.2, 2.0)]   # k2 = 0 measured speed, m/s: walks, medium trots, fast trots
 PITCH_BINS = [-0.05, -0.012, -0.008, -0.005, -0.002, 0.0, 0.002, 0.004, 0.006, 0.01, 0.05]
 
+# each gait's family on the map, and each family's short name (the table) and colour (the figures)
+FAMILY = {"trot": "trot", "LS-walk": "LS pattern", "DS-walk": "DS pattern", "L-canter": "L-/R-canter",
+          "R-canter": "L-/R-canter", "LT-gallop": "gallop", "RT-gallop": "gallop", "U-canter-1": "unusual canter",
+          "U-canter-2": "unusual canter"}
+STYLE = {"trot": ("T", "0.55"), "LS pattern": ("LS", "tab:blue"), "DS pattern": ("DS", "tab:red"),
+         "L-/R-canter": ("C", "tab:orange"), "gallop": ("G", "tab:green"), "unusual canter": ("U", "tab:purple"),
+         "other": ("-", "k")}
+
 
 def mrad_labels(index) -> list[str]:
     """'-5 to -2' for a pitch bin in rad, as the tables print them."""
@@ -115,7 +123,6 @@ def canter_table(c: pd.DataFrame, trots: pd.DataFrame | None = None) -> pd.DataF
     return t
 
 
-COLOURS = {"trot": "0.55", "LS-walk": "tab:blue", "DS-walk": "tab:red"}
 
 
 def figure(s: pd.DataFrame, path: Path, analysis: AnalysisConfig = AnalysisConfig()) -> list[Path]:
@@ -133,7 +140,8 @@ def figure(s: pd.DataFrame, path: Path, analysis: AnalysisConfig = AnalysisConfi
         ax.axvspan(-np.degrees(level), np.degrees(level), color="0.9", lw=0)
         for lim in (split, -split):
             ax.axhline(lim, color="k", lw=0.8, ls="--")
-        for gait, colour in COLOURS.items():
+        for gait in ("trot", "LS-walk", "DS-walk"):
+            colour = STYLE[FAMILY[gait]][1]
             g = x[x.gait == gait]
             ax.scatter(np.degrees(g.pitch0), g.lag, s=7, color=colour, label=f"{gait} ({len(g)})")
         r = np.corrcoef(x.pitch0, x.lag)[0, 1] if len(x) > 2 else float("nan")
@@ -178,12 +186,6 @@ def canter_figure(c: pd.DataFrame, trots: pd.DataFrame, path: Path,
     return save(fig, path)
 
 
-FAMILIES = {"trot": ("trot", "0.6"), "LS-walk": ("LS pattern", "tab:blue"), "DS-walk": ("DS pattern", "tab:red"),
-            "L-canter": ("L-/R-canter", "tab:orange"), "R-canter": ("L-/R-canter", "tab:orange"),
-            "LT-gallop": ("gallop", "tab:green"), "RT-gallop": ("gallop", "tab:green"),
-            "U-canter-1": ("unusual canter", "tab:purple"), "U-canter-2": ("unusual canter", "tab:purple")}
-
-
 def map_figure(d: pd.DataFrame, path: Path, analysis: AnalysisConfig = AnalysisConfig(),
                shipped_folder: str = "paper") -> list[Path]:
     """Every paired k2 > 0 episode at (the k2 = 0 trot's measured speed, its late-stance pitch), coloured by its gait's
@@ -200,9 +202,11 @@ def map_figure(d: pd.DataFrame, path: Path, analysis: AnalysisConfig = AnalysisC
     fig, ax = plt.subplots(figsize=(8, 4.6), constrained_layout=True)
     level = np.degrees(analysis.tilt_threshold)
     ax.axhspan(-level, level, color="0.93", lw=0)
-    fam = d.gait.map(lambda g: FAMILIES.get(g, ("other", "k"))[0])
-    for name, colour in dict(FAMILIES.values()).items():
+    fam = d.gait.map(lambda g: FAMILY.get(g, "other"))
+    for name, (_, colour) in STYLE.items():
         g = d[fam == name]
+        if name == "other" and g.empty:
+            continue
         x = g.speed0 + rng.uniform(-0.012, 0.012, len(g))
         y = np.degrees(g.pitch0) + rng.uniform(-0.012, 0.012, len(g))
         ax.scatter(x, y, s=5, color=colour, alpha=0.5, lw=0, label=f"{name} ({len(g)})")
@@ -224,10 +228,8 @@ MAP_PITCH_BINS = [-0.05, -0.008, -0.004, -0.002, 0.0, 0.002, 0.004, 0.006, 0.01,
 
 def family_table(d: pd.DataFrame) -> pd.DataFrame:
     """Episodes of each gait family per band of the k2 = 0 speed (columns) and of its pitch (rows), as 'n family'."""
-    fam = d.gait.map(lambda g: FAMILIES.get(g, ("other", ""))[0])
-    short = {"trot": "T", "LS pattern": "LS", "DS pattern": "DS", "L-/R-canter": "C", "gallop": "G",
-             "unusual canter": "U", "other": "-"}
-    t = pd.crosstab(pd.cut(d.pitch0, MAP_PITCH_BINS), pd.cut(d.speed0, MAP_SPEED_BINS), values=fam.map(short),
+    short = d.gait.map(lambda g: STYLE[FAMILY.get(g, "other")][0])
+    t = pd.crosstab(pd.cut(d.pitch0, MAP_PITCH_BINS), pd.cut(d.speed0, MAP_SPEED_BINS), values=short,
                     aggfunc=lambda x: " ".join(f"{k}{v}" for k, v in x.value_counts().items()))
     t.index = mrad_labels(t.index)
     t.columns = [f"{iv.left:g}-{iv.right:g}" for iv in t.columns]

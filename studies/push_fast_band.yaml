@@ -14,10 +14,6 @@ sweep:
   - grid:
       speed: [1.3, 1.48, 1.52, 1.55, 1.6, 1.65, 1.85]
       perturbation.push: [-1.5, -1.0, -0.5, 0.0, 0.5]
-      feedback.k2: [0.07]
-      seed: [0, 1, 2, 3]
-  - grid:
-      speed: [1.3, 1.48, 1.52, 1.55, 1.6, 1.65, 1.85]
-      perturbation.push: [-1.5, -1.0, -0.5, 0.0, 0.5]
-      feedback.k2: [0.0]
-      seed: [0]
+    zip:  # k2 = 0.07 at seeds 0-3, and the k2 = 0 control at seed 0
+      feedback.k2: [0.07, 0.07, 0.07, 0.07, 0.0]
+      seed: [0, 1, 2, 3, 0]

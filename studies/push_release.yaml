@@ -11,17 +11,15 @@ duration: 25
 analysis:
   warmup: 12
 sweep:
-  - set: {perturbation.push_until: 10.0}
-    zip:
+  - set: &release {perturbation.push_until: 10.0}
+    zip: &leans
       speed: [1.3, 1.3, 1.4, 1.4, 1.55, 0.35]
       perturbation.push: [2.0, 2.5, 2.0, 2.5, -1.5, 4.0]
-    grid:
+    grid:  # k2 = 0.07, seeds 0-3
       feedback.k2: [0.07]
       seed: [0, 1, 2, 3]
-  - set: {perturbation.push_until: 10.0}
-    zip:
-      speed: [1.3, 1.3, 1.4, 1.4, 1.55, 0.35]
-      perturbation.push: [2.0, 2.5, 2.0, 2.5, -1.5, 4.0]
-    grid:
+  - set: *release
+    zip: *leans
+    grid:  # the k2 = 0 control, seed 0
       feedback.k2: [0.0]
       seed: [0]
